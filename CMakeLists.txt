@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.22)
+project(yardstick VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(YARDSTICK_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(YARDSTICK_BUILD_BENCH "Build the benchmarks in bench/" ON)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# Only the OpenCV components a target needs: ${OpenCV_LIBS} would pull in highgui and libGL,
+# and libGL loaded before OSMesa breaks OSMesa.
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d videoio)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(QRENCODE REQUIRED IMPORTED_TARGET libqrencode)
+find_package(ZXing REQUIRED)
+find_package(OpenImageIO REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(TBB REQUIRED)
+
+configure_file(core/version.h.in ${CMAKE_BINARY_DIR}/generated/yardstick/version.h @ONLY)
+
+add_subdirectory(core)
+add_subdirectory(generator)
+add_subdirectory(app)
+
+if(YARDSTICK_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(YARDSTICK_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

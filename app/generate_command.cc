@@ -1,0 +1,99 @@
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <memory>
+#include <regex>
+
+#include "app/command.h"
+#include "core/error.h"
+#include "generator/dataset_writer.h"
+
+namespace yardstick {
+namespace {
+
+struct GenerateFlags {
+  DatasetOptions options;
+  int count = 0;
+  std::string split;
+  std::string codes_per_image = "2-5";
+  std::string out;
+  std::string backgrounds;
+};
+
+std::pair<int, int> ParseRange(const std::string& flag, const std::string& text) {
+  static const std::regex kRange(R"(^\s*(\d+)\s*(?:-\s*(\d+))?\s*$)");
+  std::smatch m;
+  if (!std::regex_match(text, m, kRange)) {
+    throw InputError(flag + " = '" + text + "': expected N or MIN-MAX, e.g. 2-5");
+  }
+  const int lo = std::stoi(m[1]);
+  const int hi = m[2].matched ? std::stoi(m[2]) : lo;
+  return {lo, hi};
+}
+
+std::array<int, 3> ParseSplit(const std::string& text) {
+  static const std::regex kSplit(R"(^\s*(-?\d+)\s*,\s*(-?\d+)\s*,\s*(-?\d+)\s*$)");
+  std::smatch m;
+  if (!std::regex_match(text, m, kSplit)) {
+    throw InputError("--split = '" + text + "': expected TRAIN,VAL,TEST image counts, e.g. 4000,1000,1000");
+  }
+  return {std::stoi(m[1]), std::stoi(m[2]), std::stoi(m[3])};
+}
+
+int RunGenerate(GenerateFlags& flags) {
+  DatasetOptions& options = flags.options;
+  options.out = flags.out;
+  options.backgrounds = flags.backgrounds;
+  if (!flags.split.empty()) {
+    options.split_counts = ParseSplit(flags.split);
+  } else if (flags.count != 0 || !flags.split.empty()) {
+    if (flags.count <= 0) throw InputError("--count = " + std::to_string(flags.count) + ": must be at least 1 image");
+    options.split_counts = SplitCountsFor(flags.count);
+  }
+  const auto [lo, hi] = ParseRange("--codes-per-image", flags.codes_per_image);
+  options.generator.codes_min = lo;
+  options.generator.codes_max = hi;
+  const DatasetSummary summary = GenerateDataset(options);
+  int images = 0, codes = 0;
+  for (int i = 0; i < 3; ++i) {
+    images += summary.images[i];
+    codes += summary.codes[i];
+  }
+  std::printf("wrote %d images (train %d, val %d, test %d) with %d codes to %s in %.1f s (%.1f images/s)\n", images,
+              summary.images[0], summary.images[1], summary.images[2], codes, options.out.string().c_str(),
+              summary.seconds, images / std::max(1e-9, summary.seconds));
+  return kExitOk;
+}
+
+}  // namespace
+
+void RegisterGenerateCommand(CLI::App& app, CommandAction& action) {
+  auto flags = std::make_shared<GenerateFlags>();
+  CLI::App* cmd = app.add_subcommand(
+      "generate",
+      "Make a segmentation training set: warped version 3-H QR codes composited onto backgrounds, with masks "
+      "and COCO annotations (DIR/<split>/{images,masks}/NNNNNN.png, annotations.json, manifest.json).");
+  GeneratorOptions& g = flags->options.generator;
+  cmd->add_option("--out", flags->out, "Output folder (created; refused if it exists and is not empty)")->required();
+  auto* count = cmd->add_option("--count", flags->count, "Total images, split 4:1:1 into train/val/test");
+  auto* split = cmd->add_option("--split", flags->split, "Images per split as TRAIN,VAL,TEST")->default_str("4000,1000,1000");
+  count->excludes(split);
+  cmd->add_option("--seed", flags->options.seed, "Seed for everything random")->default_val(0);
+  cmd->add_option("--size", g.image_size, "Image side in pixels")->default_val(640);
+  cmd->add_option("--backgrounds", flags->backgrounds,
+                  "Folder of background images (any depth; a Places365 folder works). Default: Debian's "
+                  "wallpaper photos, or procedural textures if none are installed");
+  cmd->add_option("--codes-per-image", flags->codes_per_image, "Codes per image, N or MIN-MAX")->default_str("2-5");
+  cmd->add_option("--min-side", g.min_side_px, "Smallest symbol side in pixels (quiet zone excluded)")->default_val(58.0);
+  cmd->add_option("--max-side-fraction", g.max_side_fraction, "Largest symbol side as a fraction of --size")->default_val(0.35);
+  cmd->add_option("--hard-negatives", g.hard_negative_rate, "Share of images with code-like clutter")->default_val(0.5);
+  cmd->add_option("--occlusion", g.occlusion_rate, "Share of codes partly occluded (occluder cut from the mask)")->default_val(0.0);
+  cmd->add_option("--dirt", g.dirt_rate, "Share of codes with dirt smudges (kept in the mask)")->default_val(0.0);
+  cmd->add_option("--photometric", g.photometric_strength, "Strength of photometric perturbations, 0 = none")->default_val(1.0);
+  cmd->add_option("--jobs", flags->options.jobs, "Worker threads, 0 = all cores (output does not depend on it)")->default_val(0);
+  cmd->add_flag("--overwrite", flags->options.overwrite, "Replace an existing --out folder once the new one is complete");
+  cmd->add_flag("--quiet", flags->options.quiet, "No progress line");
+  cmd->callback([flags, &action] { action = [flags] { return RunGenerate(*flags); }; });
+}
+
+}  // namespace yardstick

@@ -1,0 +1,41 @@
+// yardstick: a test bench for drone-based 3D localisation of inventory through QR codes.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+
+#include "app/command.h"
+#include "core/error.h"
+#include "yardstick/version.h"
+
+int main(int argc, char** argv) {
+  using namespace yardstick;
+  CLI::App app{"yardstick: a test bench for drone-based 3D localisation of inventory through QR codes\n"
+               "(Yoon, Kim, Youn and Rhee, Appl. Sci. 2023, 13, 10830).",
+               "yardstick"};
+  app.set_version_flag("--version", std::string(kVersion));
+  app.require_subcommand(1);
+  CommandAction action;
+  RegisterGenerateCommand(app, action);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitBadInput;
+  }
+  try {
+    return action ? action() : kExitBadInput;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "yardstick: error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "yardstick: internal error: %s\n", e.what());
+    return kExitInternalError;
+  }
+}

@@ -1,0 +1,20 @@
+add_library(yardstick_core
+  atomic_write.cc
+  image_io.cc
+  json_io.cc
+  marker_geometry.cc
+  payload.cc
+  progress.cc
+  qr_decode.cc
+  qr_raster.cc
+  qr_symbol.cc
+  rng.cc
+)
+add_library(yardstick::core ALIAS yardstick_core)
+target_include_directories(yardstick_core PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>)
+target_compile_definitions(yardstick_core PRIVATE ZX_USE_UTF8)
+target_link_libraries(yardstick_core
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json opencv_core
+  PRIVATE opencv_imgproc opencv_imgcodecs opencv_calib3d PkgConfig::QRENCODE ZXing::ZXing OpenImageIO::OpenImageIO)

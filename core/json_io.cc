@@ -1,0 +1,33 @@
+#include "core/json_io.h"
+
+#include <fstream>
+#include <sstream>
+
+#include "core/atomic_write.h"
+#include "core/error.h"
+
+namespace yardstick {
+
+std::string DumpJson(const Json& json, int indent) {
+  std::string text = json.dump(indent, ' ', false, nlohmann::json::error_handler_t::strict);
+  text.push_back('\n');
+  return text;
+}
+
+void WriteJsonAtomic(const std::filesystem::path& path, const Json& json, int indent) {
+  WriteFileAtomic(path, DumpJson(json, indent));
+}
+
+Json ReadJsonFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("cannot read '" + path.string() + "'");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  try {
+    return Json::parse(buffer.str());
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError("'" + path.string() + "' is not valid JSON (byte " + std::to_string(e.byte) + "): " + e.what());
+  }
+}
+
+}  // namespace yardstick

@@ -1,0 +1,41 @@
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace cv {
+class Mat;
+}
+
+namespace yardstick {
+
+struct DecodedQr {
+  std::string text;
+  std::string ec_level;  // "L", "M", "Q" or "H" as ZXing reports it
+  // Symbol corners in image pixels (OpenCV convention) as ZXing locates them, in the symbol's
+  // own top-left, top-right, bottom-right, bottom-left order.
+  std::array<Eigen::Vector2d, 4> corners;
+  // Modules per side, counted from the image (ZXing 1.4 reports no version); 0 if unknown.
+  int modules = 0;
+};
+
+struct QrDecodeOptions {
+  bool try_harder = true;
+  bool try_rotate = true;
+  // Set when the image holds one centred, upright-or-rotated symbol with its quiet zone, as a
+  // rectified crop does: ZXing then skips the finder search.
+  bool pure = false;
+  int max_symbols = 0;  // 0 = all
+};
+
+// Decodes the QR codes in an 8-bit grey (or BGR, converted) image with ZXing-cpp.
+std::vector<DecodedQr> DecodeQrCodes(const cv::Mat& image, const QrDecodeOptions& options = {});
+
+// Counts modules per side by sampling the timing patterns between the given symbol corners
+// (top-left, top-right, bottom-right, bottom-left). Returns 0 if no size from 21 to 57 fits.
+int CountQrModules(const cv::Mat& gray, const std::array<Eigen::Vector2d, 4>& corners);
+
+}  // namespace yardstick

@@ -1,0 +1,77 @@
+#include "generator/generator_options.h"
+
+#include <cmath>
+
+#include "core/error.h"
+#include "core/qr_symbol.h"
+
+namespace yardstick {
+namespace {
+
+template <typename T>
+[[noreturn]] void Bad(const std::string& field, T value, const std::string& why) {
+  std::string text;
+  if constexpr (std::is_arithmetic_v<T>) {
+    text = std::to_string(value);
+  } else {
+    text = value;
+  }
+  throw InputError(field + " = " + text + ": " + why);
+}
+
+void CheckFraction(const std::string& field, double value) {
+  if (!(value >= 0.0 && value <= 1.0)) Bad(field, value, "must lie in [0, 1]");
+}
+
+}  // namespace
+
+void GeneratorOptions::Check() const {
+  if (image_size < 64 || image_size > 8192) Bad("--size", image_size, "must lie in [64, 8192] pixels");
+  if (codes_min < 1) Bad("--codes-per-image (minimum)", codes_min, "must be at least 1");
+  if (codes_max < codes_min) Bad("--codes-per-image (maximum)", codes_max, "must be at least the minimum");
+  if (codes_max > 30) Bad("--codes-per-image (maximum)", codes_max, "must be at most 30");
+  if (!(min_side_px >= 40.0)) Bad("min_side_px", min_side_px, "must be at least 40 (1.4 px per module)");
+  if (!(max_side_fraction > 0.0 && max_side_fraction <= 0.7)) Bad("max_side_fraction", max_side_fraction, "must lie in (0, 0.7]");
+  CheckFraction("max_corner_jitter", max_corner_jitter);
+  if (max_corner_jitter > 0.25) Bad("max_corner_jitter", max_corner_jitter, "must be at most 0.25 (keeps quads convex)");
+  if (!(max_foreshortening >= 0.0 && max_foreshortening <= 0.7)) Bad("max_foreshortening", max_foreshortening, "must lie in [0, 0.7]");
+  CheckFraction("hard_negative_rate", hard_negative_rate);
+  CheckFraction("--occlusion", occlusion_rate);
+  CheckFraction("--dirt", dirt_rate);
+  if (!(photometric_strength >= 0.0 && photometric_strength <= 2.0)) Bad("photometric_strength", photometric_strength, "must lie in [0, 2]");
+
+  const double max_side = max_side_fraction * image_size;
+  if (max_side < min_side_px) {
+    throw InputError("--size " + std::to_string(image_size) + " is too small: the largest code side (" +
+                     std::to_string(static_cast<int>(max_side)) + " px) is below the smallest (" +
+                     std::to_string(static_cast<int>(min_side_px)) + " px)");
+  }
+  // Each code with its quiet zone occupies at least this square; random placement of convex
+  // quads needs roughly twice the bare area, so refuse layouts that cannot be drawn.
+  const double footprint = min_side_px * kQrModulesWithQuietZone / kQrModules * (1.0 + 2.0 * max_corner_jitter);
+  if (codes_max * footprint * footprint > 0.45 * image_size * image_size) {
+    throw InputError("--size " + std::to_string(image_size) + " is too small for " + std::to_string(codes_max) +
+                     " codes of at least " + std::to_string(static_cast<int>(min_side_px)) +
+                     " px each (with quiet zones); use a larger --size or fewer --codes-per-image");
+  }
+}
+
+void DatasetOptions::Check() const {
+  generator.Check();
+  if (out.empty()) throw InputError("--out is required");
+  int total = 0;
+  for (size_t i = 0; i < split_counts.size(); ++i) {
+    if (split_counts[i] < 0) Bad(std::string("--split (") + kSplitNames[i] + ")", split_counts[i], "must not be negative");
+    total += split_counts[i];
+  }
+  if (total <= 0) Bad("--count", total, "must be at least 1 image");
+  if (jobs < 0) Bad("--jobs", jobs, "must be 0 (all cores) or more");
+}
+
+std::array<int, 3> SplitCountsFor(int total) {
+  const int train = static_cast<int>(std::lround(total * 4.0 / 6.0));
+  const int val = static_cast<int>(std::lround(total * 1.0 / 6.0));
+  return {train, val, total - train - val};
+}
+
+}  // namespace yardstick

@@ -1,0 +1,54 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+namespace yardstick {
+
+// How one training image is drawn. Sides are the 29-module symbol without its quiet zone.
+struct GeneratorOptions {
+  int image_size = 640;
+  int codes_min = 2;
+  int codes_max = 5;
+  // Symbol sides are drawn log-uniformly in [min_side_px, max_side_fraction * image_size]:
+  // 58 px is 2 px per module, about the smallest a segmenter should still find and decode.
+  double min_side_px = 58.0;
+  double max_side_fraction = 0.35;
+  // Perspective: each corner moves by up to this fraction of the side, after a squeeze along
+  // a random axis by a factor in [1 - max_foreshortening, 1].
+  double max_corner_jitter = 0.10;
+  double max_foreshortening = 0.45;
+  // Share of images that carry code-like clutter (text, 1-D barcodes, checkerboards,
+  // finder-like squares) that must not be segmented.
+  double hard_negative_rate = 0.5;
+  // Share of codes that get a partial occluder (removed from the mask) or dirt (kept).
+  double occlusion_rate = 0.0;
+  double dirt_rate = 0.0;
+  // Scales every photometric perturbation; 0 gives clean composites.
+  double photometric_strength = 1.0;
+
+  // Throws InputError naming the first bad field.
+  void Check() const;
+};
+
+inline constexpr std::array<const char*, 3> kSplitNames = {"train", "val", "test"};
+
+struct DatasetOptions {
+  std::filesystem::path out;
+  std::array<int, 3> split_counts = {4000, 1000, 1000};  // train, val, test
+  uint64_t seed = 0;
+  int jobs = 0;  // 0 = all cores
+  std::filesystem::path backgrounds;  // empty = built-in photos
+  bool overwrite = false;
+  bool quiet = false;
+  GeneratorOptions generator;
+
+  void Check() const;
+};
+
+// `--count N` split 4:1:1 (rounded; small N may leave a split empty).
+std::array<int, 3> SplitCountsFor(int total);
+
+}  // namespace yardstick

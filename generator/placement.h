@@ -1,0 +1,42 @@
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+namespace yardstick {
+
+class Rng;
+struct GeneratorOptions;
+
+using Quad = std::array<cv::Point2d, 4>;
+
+// Where one code lands in the image: a homography from sheet coordinates (modules, symbol
+// top-left corner at (0, 0), bottom-right at (29, 29)) to image pixels (OpenCV convention).
+struct CodePlacement {
+  cv::Matx33d image_from_sheet;
+  Quad symbol_corners;  // TL, TR, BR, BL of the symbol, quiet zone excluded
+  Quad outer_corners;   // the same with the 4-module quiet zone
+  double side_px = 0.0; // nominal side before perspective
+};
+
+cv::Point2d ApplyHomography(const cv::Matx33d& h, const cv::Point2d& p);
+
+// Convex with all turns the same way, and clockwise in image coordinates (y down), i.e. the
+// symbol is seen from its printed side, never mirrored.
+bool IsConvexClockwise(const Quad& quad);
+
+// Strictly positive intersection area between two convex quads.
+bool QuadsOverlap(const Quad& a, const Quad& b);
+
+double PolygonArea(const Quad& quad);
+
+// Draws one code placement (side, rotation over 0-360 degrees, squeeze, corner jitter) whose
+// quiet zone lies inside the image; the caller checks overlaps.
+CodePlacement SampleCodePlacement(Rng& rng, const GeneratorOptions& options, double max_side_px);
+
+// Draws between codes_min and codes_max placements whose quiet zones do not overlap.
+std::vector<CodePlacement> SampleLayout(Rng& rng, const GeneratorOptions& options);
+
+}  // namespace yardstick

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Installs every Debian package yardstick needs. Idempotent; safe to re-run.
+set -euo pipefail
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+
+PACKAGES=(
+  build-essential cmake ninja-build pkg-config git
+  libopencv-dev
+  libeigen3-dev
+  libqrencode-dev
+  libosmesa6-dev
+  libassimp-dev
+  libopenimageio-dev openimageio-tools
+  libceres-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libzxing-dev
+  libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
+  libtbb-dev
+  libnanoflann-dev
+  parallel
+  # Built-in background photos for `generate` when no --backgrounds is given.
+  plasma-workspace-wallpapers mate-backgrounds
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ "${#missing[@]}" -eq 0 ]; then
+  echo "install-deps: all ${#PACKAGES[@]} packages already installed"
+  exit 0
+fi
+echo "install-deps: installing ${missing[*]}"
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
