@@ -31,6 +31,7 @@ configure_file(core/version.h.in ${CMAKE_BINARY_DIR}/generated/yardstick/version
 
 add_subdirectory(core)
 add_subdirectory(generator)
+add_subdirectory(renderer)
 add_subdirectory(app)
 
 if(YARDSTICK_BUILD_TESTS)

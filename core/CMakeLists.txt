@@ -1,9 +1,11 @@
 add_library(yardstick_core
   atomic_write.cc
+  camera.cc
   image_io.cc
   json_io.cc
   marker_geometry.cc
   payload.cc
+  pose.cc
   progress.cc
   qr_decode.cc
   qr_raster.cc

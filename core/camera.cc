@@ -1,0 +1,127 @@
+#include "core/camera.h"
+
+#include <cmath>
+#include <numbers>
+
+#include <opencv2/core.hpp>
+
+#include "core/atomic_write.h"
+#include "core/error.h"
+
+namespace yardstick {
+
+bool CameraModel::HasDistortion() const {
+  for (double d : distortion) {
+    if (d != 0.0) return true;
+  }
+  return false;
+}
+
+Eigen::Vector2d CameraModel::Distort(const Eigen::Vector2d& n) const {
+  const auto& [k1, k2, p1, p2, k3] = distortion;
+  const double x = n.x(), y = n.y();
+  const double r2 = x * x + y * y;
+  const double radial = 1.0 + r2 * (k1 + r2 * (k2 + r2 * k3));
+  return {x * radial + 2.0 * p1 * x * y + p2 * (r2 + 2.0 * x * x),
+          y * radial + p1 * (r2 + 2.0 * y * y) + 2.0 * p2 * x * y};
+}
+
+Eigen::Vector2d CameraModel::Undistort(const Eigen::Vector2d& d) const {
+  if (!HasDistortion()) return d;
+  Eigen::Vector2d n = d;
+  for (int i = 0; i < 50; ++i) {
+    const Eigen::Vector2d error = Distort(n) - d;
+    n -= error;
+    if (error.squaredNorm() < 1e-30) break;
+  }
+  return n;
+}
+
+Eigen::Vector2d CameraModel::Project(const Eigen::Vector3d& p) const {
+  const Eigen::Vector2d n = Distort(Eigen::Vector2d(p.x() / p.z(), p.y() / p.z()));
+  return {fx * n.x() + cx, fy * n.y() + cy};
+}
+
+Eigen::Vector3d CameraModel::PixelToRay(const Eigen::Vector2d& pixel) const {
+  const Eigen::Vector2d n = Undistort(Eigen::Vector2d((pixel.x() - cx) / fx, (pixel.y() - cy) / fy));
+  return {n.x(), n.y(), 1.0};
+}
+
+CameraModel CameraModel::FromFieldOfView(int width, int height, double horizontal_fov_deg) {
+  CameraModel camera;
+  camera.width = width;
+  camera.height = height;
+  camera.fx = camera.fy = (width / 2.0) / std::tan(horizontal_fov_deg * std::numbers::pi / 360.0);
+  camera.cx = (width - 1) / 2.0;
+  camera.cy = (height - 1) / 2.0;
+  return camera;
+}
+
+void CameraModel::Check() const {
+  if (width <= 0 || width > 16384) throw InputError("camera: image_width = " + std::to_string(width) + " must lie in [1, 16384]");
+  if (height <= 0 || height > 16384) throw InputError("camera: image_height = " + std::to_string(height) + " must lie in [1, 16384]");
+  if (!(fx > 0.0) || !std::isfinite(fx)) throw InputError("camera: fx = " + std::to_string(fx) + " must be positive");
+  if (!(fy > 0.0) || !std::isfinite(fy)) throw InputError("camera: fy = " + std::to_string(fy) + " must be positive");
+  if (!std::isfinite(cx) || !std::isfinite(cy)) throw InputError("camera: cx, cy must be finite");
+  for (double d : distortion) {
+    if (!std::isfinite(d)) throw InputError("camera: distortion coefficients must be finite");
+  }
+}
+
+CameraModel ReadCameraYaml(const std::filesystem::path& path) {
+  cv::FileStorage fs;
+  try {
+    if (!fs.open(path.string(), cv::FileStorage::READ)) throw InputError("cannot read camera file '" + path.string() + "'");
+  } catch (const cv::Exception& e) {
+    throw InputError("camera file '" + path.string() + "' is not valid OpenCV YAML: " + e.what());
+  }
+  const auto need = [&](const char* name) {
+    cv::FileNode node = fs[name];
+    if (node.empty()) throw InputError("camera file '" + path.string() + "': missing field '" + name + "'");
+    return node;
+  };
+  CameraModel camera;
+  camera.width = static_cast<int>(need("image_width"));
+  camera.height = static_cast<int>(need("image_height"));
+  cv::Mat k, d;
+  need("camera_matrix") >> k;
+  if (k.rows != 3 || k.cols != 3) {
+    throw InputError("camera file '" + path.string() + "': camera_matrix must be 3x3, got " + std::to_string(k.rows) +
+                     "x" + std::to_string(k.cols));
+  }
+  k.convertTo(k, CV_64F);
+  camera.fx = k.at<double>(0, 0);
+  camera.fy = k.at<double>(1, 1);
+  camera.cx = k.at<double>(0, 2);
+  camera.cy = k.at<double>(1, 2);
+  cv::FileNode dist = fs["distortion_coefficients"];
+  if (!dist.empty()) {
+    dist >> d;
+    if (d.total() != 4 && d.total() != 5) {
+      throw InputError("camera file '" + path.string() + "': distortion_coefficients must hold 4 or 5 values, got " +
+                       std::to_string(d.total()));
+    }
+    d.convertTo(d, CV_64F);
+    for (size_t i = 0; i < d.total(); ++i) camera.distortion[i] = d.at<double>(static_cast<int>(i));
+  }
+  try {
+    camera.Check();
+  } catch (const InputError& e) {
+    throw InputError("camera file '" + path.string() + "': " + e.what());
+  }
+  return camera;
+}
+
+void WriteCameraYaml(const std::filesystem::path& path, const CameraModel& camera) {
+  cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
+  fs << "image_width" << camera.width;
+  fs << "image_height" << camera.height;
+  const cv::Mat k = (cv::Mat_<double>(3, 3) << camera.fx, 0, camera.cx, 0, camera.fy, camera.cy, 0, 0, 1);
+  fs << "camera_matrix" << k;
+  cv::Mat d(1, 5, CV_64F);
+  for (int i = 0; i < 5; ++i) d.at<double>(i) = camera.distortion[i];
+  fs << "distortion_coefficients" << d;
+  WriteFileAtomic(path, fs.releaseAndGetString());
+}
+
+}  // namespace yardstick

@@ -1,0 +1,91 @@
+#pragma once
+
+// The scene model: a scene file resolved into plain data (camera, markers, objects, lights,
+// trajectory, sensor settings). Ground truth and tests use it without a GL context; the
+// OSMesa backend (osmesa_renderer.h) only draws it.
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/camera.h"
+#include "core/pose.h"
+
+namespace yardstick {
+
+enum class MarkerKind { kGround, kInventory };
+
+// A printed QR code (version 3-H) with its 4-module white quiet zone.
+struct MarkerSpec {
+  std::string id;       // unique in the scene, e.g. "G0", "I017"
+  MarkerKind kind = MarkerKind::kInventory;
+  std::string payload;  // schema of DESIGN.md §3
+  double side_m = 0.2;  // 29-module symbol without quiet zone
+  Pose T_world_marker = Pose::Identity();  // marker frame of DESIGN.md §3
+  int mask_id = 0;      // >= 1, its value in the 16-bit instance masks
+};
+
+// A mesh from scenes/assets placed in the world. The asset is scaled so that its axis-aligned
+// bounding box is `size_m` (x, y, z), with its base centre at the object frame's origin.
+struct ObjectSpec {
+  std::string id;
+  std::filesystem::path asset;  // resolved path of an OBJ / glTF / PLY file
+  Eigen::Vector3d size_m = Eigen::Vector3d(0.6, 0.4, 0.4);
+  Pose T_world_object = Pose::Identity();
+  Eigen::Vector3d colour_rgb = Eigen::Vector3d(0.65, 0.5, 0.35);  // used when the asset has no texture
+};
+
+struct LightingSpec {
+  Eigen::Vector3d sun_direction_world = Eigen::Vector3d(0.3, 0.2, -1.0).normalized();  // direction light travels
+  double sun_intensity = 0.8;
+  double ambient = 0.35;
+  bool shadows = true;
+};
+
+struct GroundSpec {
+  double half_extent_m = 30.0;  // the floor is a square of this half size around the origin
+  std::string texture = "concrete";  // "concrete" | "asphalt" (procedural) or a file path
+  double texture_tile_m = 2.0;
+};
+
+// Each effect is a scene parameter so a sweep can vary it; `enabled = false` (`--sensor off`)
+// renders the ideal image. Lens distortion is not here: it belongs to the camera model.
+struct SensorSpec {
+  bool enabled = true;
+  double exposure_s = 1.0 / 250.0;  // motion blur integrates the true motion over this window
+  int motion_blur_subframes = 1;    // 1 = no blur
+  double noise_sigma = 2.0;         // additive Gaussian, 8-bit levels
+  double shot_noise = 0.0;          // signal-dependent noise scale
+  double gain = 1.0;
+  double exposure_jitter = 0.0;     // per-frame relative brightness change (SD)
+  double vignetting = 0.0;          // relative darkening at the image corners
+  int jpeg_quality = 0;             // 0 = lossless; else JPEG round trip at this quality
+  double defocus_sigma_px = 0.0;
+};
+
+// T_world_camera over time. Keyframes are interpolated (positions by Catmull-Rom, rotations
+// by slerp), so motion blur sub-frames and timestamps can be queried at any time.
+struct TrajectoryKeyframe {
+  double time_s = 0.0;
+  Pose T_world_camera = Pose::Identity();
+};
+
+struct Scene {
+  std::string name;
+  std::filesystem::path source_file;
+  uint64_t layout_seed = 0;
+  CameraModel camera;
+  double fps = 30.0;
+  int frame_count = 0;  // frames in the full flight
+  std::vector<MarkerSpec> markers;
+  std::vector<ObjectSpec> objects;
+  LightingSpec lighting;
+  GroundSpec ground;
+  SensorSpec sensor;
+  std::vector<TrajectoryKeyframe> trajectory;
+};
+
+}  // namespace yardstick
