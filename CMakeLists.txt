@@ -11,6 +11,7 @@ endif()
 
 option(YARDSTICK_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(YARDSTICK_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(YARDSTICK_BUILD_RENDERER "Build the renderer (OSMesa) and `yardstick render`" ON)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
@@ -20,6 +21,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d videoio
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(QRENCODE REQUIRED IMPORTED_TARGET libqrencode)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_package(ZXing REQUIRED)
 find_package(OpenImageIO REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -31,7 +33,9 @@ configure_file(core/version.h.in ${CMAKE_BINARY_DIR}/generated/yardstick/version
 
 add_subdirectory(core)
 add_subdirectory(generator)
-add_subdirectory(renderer)
+if(YARDSTICK_BUILD_RENDERER)
+  add_subdirectory(renderer)
+endif()
 add_subdirectory(app)
 
 if(YARDSTICK_BUILD_TESTS)

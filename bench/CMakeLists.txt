@@ -1,7 +1,7 @@
 find_package(benchmark REQUIRED)
 
 add_executable(generate_bench generate_bench.cc)
-target_link_libraries(generate_bench PRIVATE yardstick::core yardstick::generator opencv_core opencv_imgcodecs benchmark::benchmark)
+target_link_libraries(generate_bench PRIVATE yardstick::core yardstick::generator)
 
 foreach(dir render estimate)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)

@@ -70,13 +70,13 @@ std::vector<fs::path> BuiltInPhotoPaths() {
 }
 
 void ColourJitter(cv::Mat& image, Rng& rng) {
-  const cv::Scalar gain(rng.Uniform(0.8, 1.2), rng.Uniform(0.8, 1.2), rng.Uniform(0.8, 1.2));
+  const double gain[3] = {rng.Uniform(0.8, 1.2), rng.Uniform(0.8, 1.2), rng.Uniform(0.8, 1.2)};
   const double brightness = rng.Uniform(-25.0, 25.0);
-  cv::Mat float_image;
-  image.convertTo(float_image, CV_32FC3);
-  cv::multiply(float_image, gain, float_image);
-  float_image += cv::Scalar::all(brightness);
-  float_image.convertTo(image, CV_8UC3);
+  cv::Mat lut(1, 256, CV_8UC3);
+  for (int v = 0; v < 256; ++v) {
+    for (int c = 0; c < 3; ++c) lut.at<cv::Vec3b>(v)[c] = cv::saturate_cast<uint8_t>(v * gain[c] + brightness);
+  }
+  cv::LUT(image, lut, image);
 }
 
 }  // namespace
@@ -100,10 +100,14 @@ std::shared_ptr<BackgroundLibrary> BackgroundLibrary::FromFolder(const fs::path&
 }
 
 std::shared_ptr<BackgroundLibrary> BackgroundLibrary::BuiltIn() {
-  std::vector<fs::path> paths = BuiltInPhotoPaths();
-  const std::string description =
-      paths.empty() ? "procedural" : "built-in Debian wallpapers (" + std::to_string(paths.size()) + " photos)";
-  return std::shared_ptr<BackgroundLibrary>(new BackgroundLibrary(std::move(paths), description));
+  // One per process: the decoded photos are immutable and decoding them is the slow part.
+  static const std::shared_ptr<BackgroundLibrary> library = [] {
+    std::vector<fs::path> paths = BuiltInPhotoPaths();
+    const std::string description =
+        paths.empty() ? "procedural" : "built-in Debian wallpapers (" + std::to_string(paths.size()) + " photos)";
+    return std::shared_ptr<BackgroundLibrary>(new BackgroundLibrary(std::move(paths), description));
+  }();
+  return library;
 }
 
 const cv::Mat& BackgroundLibrary::Image(size_t index) const {

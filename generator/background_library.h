@@ -16,7 +16,7 @@ class Rng;
 // kept reduced so that their short side is at most kCachedShortSide pixels.
 class BackgroundLibrary {
  public:
-  static constexpr int kCachedShortSide = 1280;
+  static constexpr int kCachedShortSide = 960;
 
   // Every image in `folder` and below. Throws InputError when the folder is missing, holds
   // no image, or an image's header cannot be read.

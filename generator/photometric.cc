@@ -26,42 +26,45 @@ void ApplyPhotometric(cv::Mat& image, Rng& rng, double strength) {
   const bool jpeg = rng.Bernoulli(0.35);
   const int jpeg_quality = static_cast<int>(std::lround(95.0 - rng.Uniform(0.0, 40.0) * std::min(1.0, strength)));
 
-  // Tone curve as one lookup per pixel position class: shading is multiplicative per pixel,
-  // then contrast/brightness/gamma through a table.
   cv::Mat lut(1, 256, CV_8UC1);
   for (int v = 0; v < 256; ++v) {
     double x = (v - 128.0) * contrast + 128.0 + brightness;
     x = 255.0 * std::pow(std::clamp(x / 255.0, 0.0, 1.0), gamma);
     lut.at<uint8_t>(v) = cv::saturate_cast<uint8_t>(x);
   }
-  if (gradient_amount > 0.01) {
-    const int n = image.cols;
-    const double dx = std::cos(gradient_angle), dy = std::sin(gradient_angle);
-    cv::Mat shade(image.rows, image.cols, CV_32FC1);
-    for (int y = 0; y < image.rows; ++y) {
-      float* row = shade.ptr<float>(y);
-      for (int x = 0; x < image.cols; ++x) {
-        const double t = ((x - n / 2.0) * dx + (y - image.rows / 2.0) * dy) / n;  // about [-0.7, 0.7]
-        row[x] = static_cast<float>(1.0 + gradient_amount * t);
+  // Shading and tone curve in one pass: shade is linear in (x, y), so each row is a ramp.
+  const uint8_t* table = lut.ptr<uint8_t>();
+  const double dx = std::cos(gradient_angle) * gradient_amount / image.cols;
+  const double dy = std::sin(gradient_angle) * gradient_amount / image.cols;
+  for (int y = 0; y < image.rows; ++y) {
+    uint8_t* row = image.ptr<uint8_t>(y);
+    float shade = static_cast<float>(1.0 + (y - image.rows / 2.0) * dy - (image.cols / 2.0) * dx);
+    const float step = static_cast<float>(dx);
+    for (int x = 0; x < image.cols; ++x, shade += step) {
+      for (int c = 0; c < 3; ++c) {
+        const int v = static_cast<int>(row[3 * x + c] * shade + 0.5f);
+        row[3 * x + c] = table[std::clamp(v, 0, 255)];
       }
     }
-    cv::Mat float_image;
-    image.convertTo(float_image, CV_32FC3);
-    cv::Mat shade3;
-    cv::merge(std::vector<cv::Mat>{shade, shade, shade}, shade3);
-    cv::multiply(float_image, shade3, float_image);
-    float_image.convertTo(image, CV_8UC3);
   }
-  cv::LUT(image, lut, image);
   if (blur && blur_sigma > 0.05) cv::GaussianBlur(image, image, cv::Size(0, 0), blur_sigma);
   if (noise_sigma > 0.5) {
-    cv::Mat noise(image.size(), CV_16SC3);
-    cv::RNG cv_rng(noise_seed);
-    cv_rng.fill(noise, cv::RNG::NORMAL, 0.0, noise_sigma);
-    cv::Mat sum;
-    image.convertTo(sum, CV_16SC3);
-    sum += noise;
-    sum.convertTo(image, CV_8UC3);
+    // Approximately Gaussian noise from the sum of four uniform bytes (Irwin-Hall; one byte
+    // has SD 73.9, the sum 147.8): one 64-bit draw gives two samples, far cheaper than
+    // Box-Muller per pixel and still independent between images.
+    Rng noise_rng(noise_seed);
+    const int scale_q16 = static_cast<int>(std::lround(noise_sigma / 147.8 * 65536.0));
+    const size_t count = image.total() * 3;
+    uint8_t* data = image.ptr<uint8_t>();
+    for (size_t i = 0; i < count; i += 2) {
+      const uint64_t bits = noise_rng.NextU64();
+      for (size_t k = 0; k < 2 && i + k < count; ++k) {
+        const uint64_t b = bits >> (32 * k);
+        const int sum = static_cast<int>((b & 0xFF) + ((b >> 8) & 0xFF) + ((b >> 16) & 0xFF) + ((b >> 24) & 0xFF)) - 510;
+        const int v = data[i + k] + ((sum * scale_q16 + 32768) >> 16);
+        data[i + k] = static_cast<uint8_t>(std::clamp(v, 0, 255));
+      }
+    }
   }
   if (jpeg) {
     std::vector<uint8_t> bytes;

@@ -19,7 +19,9 @@
 namespace yardstick {
 namespace {
 
-constexpr int kSupersample = 3;
+// Codes with fewer than this many pixels per module are warped at twice the resolution and
+// box-filtered down; larger ones are sampled directly from a texture of about their size.
+constexpr double kSupersampleBelowPixelsPerModule = 4.0;
 
 class StageTimer {
  public:
@@ -109,14 +111,16 @@ TrainingSample GenerateTrainingSample(Rng& rng, const GeneratorOptions& options,
     {
       StageTimer timer(times ? &times->warp_ms : nullptr);
       // Enough patch pixels per module that the supersampled warp never magnifies much.
-      const double output_ppm = kSupersample * placement.side_px * 1.3 / kQrModules;
+      const double image_ppm = placement.side_px / kQrModules;
+      const int supersample = image_ppm < kSupersampleBelowPixelsPerModule ? 2 : 1;
+      const double output_ppm = supersample * image_ppm * 1.3;
       const int ppm = std::clamp(static_cast<int>(std::ceil(output_ppm)), 2, 24);
       const cv::Mat patch = CodePatch(symbol, ppm);
       // Patch pixel x has its centre at sheet u = (x + 0.5) / ppm - quiet zone.
       const double offset = 0.5 / ppm - kQuietZoneModules;
       const cv::Matx33d sheet_from_patch(1.0 / ppm, 0, offset, 0, 1.0 / ppm, offset, 0, 0, 1);
       const cv::Rect roi = BoundingRoi({placement.outer_corners.begin(), placement.outer_corners.end()}, sample.image.size());
-      warped = WarpPatch(patch, placement.image_from_sheet * sheet_from_patch, roi, kSupersample);
+      warped = WarpPatch(patch, placement.image_from_sheet * sheet_from_patch, roi, supersample);
     }
     StageTimer timer(times ? &times->composite_ms : nullptr);
     const double ink = rng.Uniform(0.0, 70.0);

@@ -16,6 +16,7 @@ PACKAGES=(
   libceres-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libzxing-dev
+  libdeflate-dev
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
   libtbb-dev
   libnanoflann-dev
