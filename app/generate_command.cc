@@ -18,6 +18,8 @@ struct GenerateFlags {
   std::string codes_per_image = "2-5";
   std::string out;
   std::string backgrounds;
+  std::string payloads;
+  CLI::Option* count_option = nullptr;
 };
 
 std::pair<int, int> ParseRange(const std::string& flag, const std::string& text) {
@@ -44,9 +46,10 @@ int RunGenerate(GenerateFlags& flags) {
   DatasetOptions& options = flags.options;
   options.out = flags.out;
   options.backgrounds = flags.backgrounds;
+  options.payloads = flags.payloads;
   if (!flags.split.empty()) {
     options.split_counts = ParseSplit(flags.split);
-  } else if (flags.count != 0 || !flags.split.empty()) {
+  } else if (flags.count_option->count() > 0) {
     if (flags.count <= 0) throw InputError("--count = " + std::to_string(flags.count) + ": must be at least 1 image");
     options.split_counts = SplitCountsFor(flags.count);
   }
@@ -76,6 +79,7 @@ void RegisterGenerateCommand(CLI::App& app, CommandAction& action) {
   GeneratorOptions& g = flags->options.generator;
   cmd->add_option("--out", flags->out, "Output folder (created; refused if it exists and is not empty)")->required();
   auto* count = cmd->add_option("--count", flags->count, "Total images, split 4:1:1 into train/val/test");
+  flags->count_option = count;
   auto* split = cmd->add_option("--split", flags->split, "Images per split as TRAIN,VAL,TEST")->default_str("4000,1000,1000");
   count->excludes(split);
   cmd->add_option("--seed", flags->options.seed, "Seed for everything random")->default_val(0);
@@ -83,6 +87,9 @@ void RegisterGenerateCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("--backgrounds", flags->backgrounds,
                   "Folder of background images (any depth; a Places365 folder works). Default: Debian's "
                   "wallpaper photos, or procedural textures if none are installed");
+  cmd->add_option("--payloads", flags->payloads,
+                  "Text file of payloads to encode, one per line (each must fit version 3-H). Default: random "
+                  "payloads of the YS1 schema");
   cmd->add_option("--codes-per-image", flags->codes_per_image, "Codes per image, N or MIN-MAX")->default_str("2-5");
   cmd->add_option("--min-side", g.min_side_px, "Smallest symbol side in pixels (quiet zone excluded)")->default_val(58.0);
   cmd->add_option("--max-side-fraction", g.max_side_fraction, "Largest symbol side as a fraction of --size")->default_val(0.35);

@@ -9,6 +9,7 @@ add_library(yardstick_core
   progress.cc
   qr_decode.cc
   qr_raster.cc
+  qr_rectify.cc
   qr_symbol.cc
   rng.cc
 )

@@ -69,6 +69,8 @@ void CameraModel::Check() const {
 }
 
 CameraModel ReadCameraYaml(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw InputError("cannot read camera file '" + path.string() + "'");
   cv::FileStorage fs;
   try {
     if (!fs.open(path.string(), cv::FileStorage::READ)) throw InputError("cannot read camera file '" + path.string() + "'");

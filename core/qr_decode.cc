@@ -24,27 +24,34 @@ double SampleBilinear(const cv::Mat& gray, double x, double y) {
          fy * ((1 - fx) * at(y0 + 1, x0) + fx * at(y0 + 1, x0 + 1));
 }
 
-// Fraction of the finder row and both timing patterns that match a symbol of n modules.
+// How strongly the timing patterns support a symbol of n modules, as a z-score against
+// chance: a wrong n matches about half of its modules, and a smaller n has fewer modules to
+// match, so the raw fraction would favour it. A module counts as dark when it is darker than
+// the mean of its two neighbours, which holds under blur and uneven lighting where a global
+// threshold fails.
 double TimingScore(const cv::Mat& gray, const cv::Matx33d& sheet_to_image, int n) {
   const auto sample = [&](double u, double v) {
     const cv::Vec3d p = sheet_to_image * cv::Vec3d(u, v, 1.0);
     return SampleBilinear(gray, p[0] / p[2], p[1] / p[2]);
   };
-  const double dark = sample(3.5, 3.5);
-  const double light = sample(1.5, 3.5);
-  if (dark < 0 || light < 0 || light - dark < 20) return 0.0;
-  const double threshold = 0.5 * (dark + light);
   int matches = 0;
   int total = 0;
-  for (int i = 8; i <= n - 9; ++i) {
-    const bool expect_dark = i % 2 == 0;
-    for (const double value : {sample(i + 0.5, 6.5), sample(6.5, i + 0.5)}) {
+  for (int axis = 0; axis < 2; ++axis) {
+    std::vector<double> values;
+    for (int i = 7; i <= n - 8; ++i) {
+      const double value = axis == 0 ? sample(i + 0.5, 6.5) : sample(6.5, i + 0.5);
       if (value < 0) return 0.0;
-      matches += (value < threshold) == expect_dark;
+      values.push_back(value);
+    }
+    for (size_t k = 1; k + 1 < values.size(); ++k) {
+      const int module = 7 + static_cast<int>(k);
+      const bool expect_dark = module % 2 == 0;
+      const bool darker = values[k] < 0.5 * (values[k - 1] + values[k + 1]);
+      matches += darker == expect_dark;
       ++total;
     }
   }
-  return total == 0 ? 0.0 : static_cast<double>(matches) / total;
+  return total == 0 ? 0.0 : (matches - 0.5 * total) / std::sqrt(0.25 * total);
 }
 
 }  // namespace
@@ -53,7 +60,7 @@ int CountQrModules(const cv::Mat& gray, const std::array<Eigen::Vector2d, 4>& co
   std::vector<cv::Point2f> image_pts;
   for (const auto& c : corners) image_pts.emplace_back(static_cast<float>(c.x()), static_cast<float>(c.y()));
   int best_n = 0;
-  double best_score = 0.9;  // a wrong size scores about 0.5
+  double best_score = 3.0;  // a wrong size scores about 0
   for (int n = 21; n <= 57; n += 4) {
     const std::vector<cv::Point2f> sheet_pts = {{0.f, 0.f}, {float(n), 0.f}, {float(n), float(n)}, {0.f, float(n)}};
     const cv::Matx33d h = cv::getPerspectiveTransform(sheet_pts, image_pts);
@@ -82,10 +89,20 @@ std::vector<DecodedQr> DecodeQrCodes(const cv::Mat& image, const QrDecodeOptions
   hints.setTryRotate(options.try_rotate);
   hints.setIsPure(options.pure);
   hints.setMaxNumberOfSymbols(static_cast<uint8_t>(std::clamp(options.max_symbols, 0, 255)));
-  const ZXing::ImageView view(gray.data, gray.cols, gray.rows, ZXing::ImageFormat::Lum,
-                              static_cast<int>(gray.step[0]));
+  const auto read = [&](const cv::Mat& lum, ZXing::Binarizer binarizer) {
+    hints.setBinarizer(binarizer);
+    return ZXing::ReadBarcodes(
+        ZXing::ImageView(lum.data, lum.cols, lum.rows, ZXing::ImageFormat::Lum, static_cast<int>(lum.step[0])), hints);
+  };
+  ZXing::Results results = read(gray, ZXing::Binarizer::LocalAverage);
+  if (results.empty() && options.retry_binarizers) results = read(gray, ZXing::Binarizer::GlobalHistogram);
+  if (results.empty() && options.retry_binarizers) {
+    cv::Mat stretched;
+    cv::normalize(gray, stretched, 0, 255, cv::NORM_MINMAX);
+    results = read(stretched, ZXing::Binarizer::LocalAverage);
+  }
   std::vector<DecodedQr> decoded;
-  for (const ZXing::Result& result : ZXing::ReadBarcodes(view, hints)) {
+  for (const ZXing::Result& result : results) {
     if (!result.isValid()) continue;
     DecodedQr qr;
     qr.text = result.text();

@@ -29,6 +29,9 @@ struct QrDecodeOptions {
   // rectified crop does: ZXing then skips the finder search.
   bool pure = false;
   int max_symbols = 0;  // 0 = all
+  // When the local-average binarizer finds nothing, retry with a global histogram threshold
+  // and then on a contrast-stretched copy: blurred low-contrast crops often need one of them.
+  bool retry_binarizers = true;
 };
 
 // Decodes the QR codes in an 8-bit grey (or BGR, converted) image with ZXing-cpp.

@@ -20,6 +20,7 @@
 #include "core/rng.h"
 #include "generator/background_library.h"
 #include "generator/coco.h"
+#include "generator/payload_sampler.h"
 #include "yardstick/version.h"
 
 namespace fs = std::filesystem;
@@ -54,6 +55,7 @@ Json OptionsJson(const DatasetOptions& options, const std::string& backgrounds) 
           {"dirt_rate", g.dirt_rate},
           {"photometric_strength", g.photometric_strength},
           {"backgrounds", backgrounds},
+          {"payloads", options.payloads.empty() ? std::string("random (schema YS1)") : options.payloads.string()},
           {"qr", {{"version", 3}, {"ec_level", "H"}, {"modules", 29}, {"quiet_zone_modules", 4}}}};
 }
 
@@ -64,6 +66,9 @@ DatasetSummary GenerateDataset(const DatasetOptions& options) {
   CheckOutputDirectory(options.out, options.overwrite, "--out");
   const std::shared_ptr<BackgroundLibrary> backgrounds =
       options.backgrounds.empty() ? BackgroundLibrary::BuiltIn() : BackgroundLibrary::FromFolder(options.backgrounds);
+
+  const std::vector<std::string> payloads =
+      options.payloads.empty() ? std::vector<std::string>() : ReadPayloadFile(options.payloads);
 
   const auto start = std::chrono::steady_clock::now();
   StagedDirectory staged(options.out, options.overwrite);
@@ -90,7 +95,7 @@ DatasetSummary GenerateDataset(const DatasetOptions& options) {
           double png_ms = 0.0;
           for (int i = range.begin(); i != range.end(); ++i) {
             Rng rng = MakeItemRng(options.seed, kSplitNames[split], static_cast<uint64_t>(i));
-            TrainingSample sample = GenerateTrainingSample(rng, options.generator, *backgrounds, &times);
+            TrainingSample sample = GenerateTrainingSample(rng, options.generator, *backgrounds, &times, &payloads);
             const auto png_start = std::chrono::steady_clock::now();
             WriteBytes(split_dir / "images" / IndexedName(i, ".png"), EncodePng(sample.image));
             WriteBytes(split_dir / "masks" / IndexedName(i, ".png"), EncodePng(sample.mask));

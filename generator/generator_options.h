@@ -41,6 +41,7 @@ struct DatasetOptions {
   uint64_t seed = 0;
   int jobs = 0;  // 0 = all cores
   std::filesystem::path backgrounds;  // empty = built-in photos
+  std::filesystem::path payloads;     // optional text file, one payload per line; empty = random
   bool overwrite = false;
   bool quiet = false;
   GeneratorOptions generator;

@@ -1,6 +1,10 @@
 #include "generator/payload_sampler.h"
 
+#include <fstream>
+
+#include "core/error.h"
 #include "core/payload.h"
+#include "core/qr_symbol.h"
 #include "core/rng.h"
 
 namespace yardstick {
@@ -44,6 +48,27 @@ std::string SampleTrainingPayload(Rng& rng) {
     inventory.item = RandomString(rng, kItemAlphabet, 44, static_cast<int>(rng.UniformInt(1, kMaxItemLength)));
   }
   return FormatInventoryPayload(inventory);
+}
+
+std::vector<std::string> ReadPayloadFile(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("--payloads: cannot read '" + path.string() + "'");
+  std::vector<std::string> payloads;
+  std::string line;
+  int line_number = 0;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    try {
+      EncodeQrSymbol(line);
+    } catch (const InputError& e) {
+      throw InputError("--payloads '" + path.string() + "' line " + std::to_string(line_number) + ": " + e.what());
+    }
+    payloads.push_back(line);
+  }
+  if (payloads.empty()) throw InputError("--payloads '" + path.string() + "' holds no payload");
+  return payloads;
 }
 
 }  // namespace yardstick

@@ -10,7 +10,7 @@
 
 namespace yardstick {
 
-void ApplyPhotometric(cv::Mat& image, Rng& rng, double strength) {
+void ApplyPhotometric(cv::Mat& image, Rng& rng, double strength, double smallest_module_px) {
   if (strength <= 0.0) return;
   // Every draw happens whether or not the effect is applied, so one effect's switch does not
   // shift the others' random numbers.
@@ -20,11 +20,14 @@ void ApplyPhotometric(cv::Mat& image, Rng& rng, double strength) {
   const double brightness = rng.Uniform(-35.0, 35.0) * strength;
   const double gamma = std::exp(rng.Uniform(-0.35, 0.35) * strength);
   const bool blur = rng.Bernoulli(0.35);
-  const double blur_sigma = rng.Uniform(0.3, 1.1) * strength;
+  const double blur_sigma = std::min(rng.Uniform(0.3, 1.1) * strength, 0.3 * smallest_module_px);
   const double noise_sigma = rng.Uniform(0.0, 7.0) * strength;
   const uint64_t noise_seed = rng.NextU64();
   const bool jpeg = rng.Bernoulli(0.35);
-  const int jpeg_quality = static_cast<int>(std::lround(95.0 - rng.Uniform(0.0, 40.0) * std::min(1.0, strength)));
+  // Below 3 px per module, 8x8 DCT blocks span whole modules: keep quality higher there.
+  const double max_quality_drop = smallest_module_px < 3.0 ? 20.0 : 40.0;
+  const int jpeg_quality =
+      static_cast<int>(std::lround(95.0 - rng.Uniform(0.0, max_quality_drop) * std::min(1.0, strength)));
 
   cv::Mat lut(1, 256, CV_8UC1);
   for (int v = 0; v < 256; ++v) {

@@ -95,6 +95,11 @@ CodePlacement SampleCodePlacement(Rng& rng, const GeneratorOptions& options, dou
       p += cv::Point2d(rng.Uniform(-1.0, 1.0), rng.Uniform(-1.0, 1.0)) * (options.max_corner_jitter * side);
     }
     if (!IsConvexClockwise(corners) || !AnglesReasonable(corners)) continue;
+    // The shortest edge keeps at least min_side: foreshortening must not push a code below
+    // the resolution at which it still decodes.
+    double shortest = 1e300;
+    for (int i = 0; i < 4; ++i) shortest = std::min(shortest, cv::norm(corners[(i + 1) % 4] - corners[i]));
+    if (shortest < min_side) continue;
     // Centre so that the quiet zone fits, then check it really does after perspective.
     const double margin = side * (0.5 + double(kQuietZoneModules) / kQrModules) * 1.5;
     const double size = options.image_size;

@@ -85,7 +85,7 @@ void DrawOccluder(cv::Mat& image, cv::Mat& mask, const CodePlacement& placement,
 }  // namespace
 
 TrainingSample GenerateTrainingSample(Rng& rng, const GeneratorOptions& options, const BackgroundLibrary& backgrounds,
-                                      StageTimes* times) {
+                                      StageTimes* times, const std::vector<std::string>* payloads) {
   TrainingSample sample;
   {
     StageTimer timer(times ? &times->background_ms : nullptr);
@@ -104,7 +104,9 @@ TrainingSample GenerateTrainingSample(Rng& rng, const GeneratorOptions& options,
     QrSymbol symbol;
     {
       StageTimer timer(times ? &times->encode_symbol_ms : nullptr);
-      annotation.payload = SampleTrainingPayload(rng);
+      annotation.payload = payloads && !payloads->empty()
+                               ? (*payloads)[static_cast<size_t>(rng.UniformInt(0, static_cast<int64_t>(payloads->size()) - 1))]
+                               : SampleTrainingPayload(rng);
       symbol = EncodeQrSymbol(annotation.payload);
     }
     WarpedPatch warped;
@@ -136,8 +138,14 @@ TrainingSample GenerateTrainingSample(Rng& rng, const GeneratorOptions& options,
     }
     sample.codes.push_back(std::move(annotation));
   }
+  double smallest_module_px = 1e300;
+  for (const CodeAnnotation& code : sample.codes) {
+    for (int i = 0; i < 4; ++i) {
+      smallest_module_px = std::min(smallest_module_px, cv::norm(code.corners[(i + 1) % 4] - code.corners[i]) / kQrModules);
+    }
+  }
   StageTimer timer(times ? &times->photometric_ms : nullptr);
-  ApplyPhotometric(sample.image, rng, options.photometric_strength);
+  ApplyPhotometric(sample.image, rng, options.photometric_strength, smallest_module_px);
   return sample;
 }
 

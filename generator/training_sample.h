@@ -36,8 +36,9 @@ struct StageTimes {
 };
 
 // One training image. Everything random comes from `rng`, so an image depends only on its
-// (seed, split, index) stream.
+// (seed, split, index) stream. Payloads are drawn from `payloads` when it is not empty, else
+// generated at random inside the schema.
 TrainingSample GenerateTrainingSample(Rng& rng, const GeneratorOptions& options, const BackgroundLibrary& backgrounds,
-                                      StageTimes* times = nullptr);
+                                      StageTimes* times = nullptr, const std::vector<std::string>* payloads = nullptr);
 
 }  // namespace yardstick

@@ -1,0 +1,3 @@
+yardstick_add_test(generate_cli_test
+  SOURCES generate_cli_test.cc
+  LIBS yardstick::core opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d)

@@ -1,0 +1,55 @@
+#include "generator/generator_options.h"
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+
+namespace yardstick {
+namespace {
+
+std::string CheckMessage(const GeneratorOptions& options) {
+  try {
+    options.Check();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(GeneratorOptionsTest, DefaultsAreValid) { EXPECT_EQ(CheckMessage(GeneratorOptions()), ""); }
+
+TEST(GeneratorOptionsTest, BadFieldsAreNamed) {
+  GeneratorOptions o;
+  o.image_size = 10;
+  EXPECT_NE(CheckMessage(o).find("--size"), std::string::npos);
+  o = GeneratorOptions();
+  o.codes_min = 4;
+  o.codes_max = 3;
+  EXPECT_NE(CheckMessage(o).find("--codes-per-image"), std::string::npos);
+  o = GeneratorOptions();
+  o.occlusion_rate = 1.5;
+  EXPECT_NE(CheckMessage(o).find("--occlusion"), std::string::npos);
+}
+
+TEST(GeneratorOptionsTest, ImageTooSmallForTheCodesIsRefused) {
+  GeneratorOptions o;
+  o.image_size = 200;
+  o.codes_min = 5;
+  o.codes_max = 5;
+  EXPECT_NE(CheckMessage(o).find("too small"), std::string::npos);
+  o.codes_min = o.codes_max = 1;
+  EXPECT_EQ(CheckMessage(o), "");
+}
+
+TEST(GeneratorOptionsTest, SplitCountsAreFourOneOne) {
+  EXPECT_EQ(SplitCountsFor(6000), (std::array<int, 3>{4000, 1000, 1000}));
+  EXPECT_EQ(SplitCountsFor(200), (std::array<int, 3>{133, 33, 34}));
+  EXPECT_EQ(SplitCountsFor(1), (std::array<int, 3>{1, 0, 0}));
+  DatasetOptions d;
+  d.out = "x";
+  d.split_counts = {0, 0, 0};
+  EXPECT_THROW(d.Check(), InputError);
+}
+
+}  // namespace
+}  // namespace yardstick

@@ -1,0 +1,125 @@
+#include "generator/training_sample.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "core/error.h"
+#include "core/image_io.h"
+#include "core/qr_decode.h"
+#include "core/qr_rectify.h"
+#include "core/rng.h"
+#include "generator/background_library.h"
+#include "generator/generator_options.h"
+
+namespace fs = std::filesystem;
+
+namespace yardstick {
+namespace {
+
+// Pixel-centre rasterisation of a clockwise convex quad, independent of the generator's
+// supersampled coverage.
+cv::Mat RasterisePolygon(const Quad& quad, cv::Size size) {
+  cv::Mat mask(size, CV_8UC1, cv::Scalar(0));
+  for (int y = 0; y < size.height; ++y) {
+    for (int x = 0; x < size.width; ++x) {
+      bool inside = true;
+      for (int i = 0; i < 4 && inside; ++i) {
+        const cv::Point2d a = quad[i], b = quad[(i + 1) % 4];
+        inside = (b.x - a.x) * (y - a.y) - (b.y - a.y) * (x - a.x) >= 0.0;
+      }
+      if (inside) mask.at<uint8_t>(y, x) = 255;
+    }
+  }
+  return mask;
+}
+
+double IoU(const cv::Mat& a, const cv::Mat& b) {
+  const double inter = cv::countNonZero(a & b);
+  const double uni = cv::countNonZero(a | b);
+  return uni == 0 ? 1.0 : inter / uni;
+}
+
+std::shared_ptr<BackgroundLibrary> TestBackgrounds() {
+  // A folder of two procedural images keeps the test independent of installed wallpapers.
+  const fs::path folder = fs::temp_directory_path() / "yardstick_test_backgrounds";
+  fs::create_directories(folder);
+  for (int i = 0; i < 2; ++i) {
+    Rng rng(100 + i);
+    cv::imwrite((folder / ("bg" + std::to_string(i) + ".png")).string(), ProceduralBackground(rng, 700));
+  }
+  return BackgroundLibrary::FromFolder(folder);
+}
+
+TEST(TrainingSampleTest, SameStreamSameImage) {
+  const auto backgrounds = TestBackgrounds();
+  GeneratorOptions options;
+  Rng a = MakeItemRng(3, "train", 5), b = MakeItemRng(3, "train", 5), c = MakeItemRng(3, "train", 6);
+  const TrainingSample sa = GenerateTrainingSample(a, options, *backgrounds);
+  const TrainingSample sb = GenerateTrainingSample(b, options, *backgrounds);
+  const TrainingSample sc = GenerateTrainingSample(c, options, *backgrounds);
+  EXPECT_EQ(EncodePng(sa.image), EncodePng(sb.image));
+  EXPECT_EQ(EncodePng(sa.mask), EncodePng(sb.mask));
+  EXPECT_NE(EncodePng(sa.image), EncodePng(sc.image));
+}
+
+// Every annotated code decodes after unwarping its annotated corners, at level H with 29
+// modules, and the mask agrees with the annotated polygons.
+TEST(TrainingSampleTest, CodesDecodeAndMasksMatchPolygons) {
+  const auto backgrounds = TestBackgrounds();
+  GeneratorOptions options;
+  int codes = 0, decoded_ok = 0;
+  double worst_iou = 1.0;
+  for (int i = 0; i < 24; ++i) {
+    Rng rng = MakeItemRng(11, "test", static_cast<uint64_t>(i));
+    const TrainingSample sample = GenerateTrainingSample(rng, options, *backgrounds);
+    ASSERT_GE(sample.codes.size(), 2u);
+    ASSERT_LE(sample.codes.size(), 5u);
+    cv::Mat polygons(sample.mask.size(), CV_8UC1, cv::Scalar(0));
+    for (const CodeAnnotation& code : sample.codes) {
+      ++codes;
+      polygons |= RasterisePolygon(code.corners, sample.mask.size());
+      std::array<Eigen::Vector2d, 4> corners;
+      for (int k = 0; k < 4; ++k) corners[k] = Eigen::Vector2d(code.corners[k].x, code.corners[k].y);
+      const std::vector<DecodedQr> decoded = DecodeQrCodes(RectifySymbol(sample.image, corners));
+      if (decoded.size() == 1 && decoded[0].text == code.payload && decoded[0].ec_level == "H" && decoded[0].modules == 29) {
+        ++decoded_ok;
+      }
+    }
+    worst_iou = std::min(worst_iou, IoU(sample.mask > 0, polygons));
+  }
+  EXPECT_GE(decoded_ok, codes - 1) << decoded_ok << " of " << codes << " decoded";
+  EXPECT_GE(worst_iou, 0.95);
+}
+
+TEST(TrainingSampleTest, OcclusionCutsTheMaskOnly) {
+  const auto backgrounds = TestBackgrounds();
+  GeneratorOptions options;
+  options.occlusion_rate = 1.0;
+  Rng rng = MakeItemRng(1, "train", 0);
+  const TrainingSample sample = GenerateTrainingSample(rng, options, *backgrounds);
+  cv::Mat polygons(sample.mask.size(), CV_8UC1, cv::Scalar(0));
+  for (const CodeAnnotation& code : sample.codes) {
+    EXPECT_TRUE(code.occluded);
+    polygons |= RasterisePolygon(code.corners, sample.mask.size());
+  }
+  EXPECT_LT(cv::countNonZero(sample.mask), cv::countNonZero(polygons) * 0.97);
+}
+
+TEST(BackgroundLibraryTest, RejectsMissingEmptyAndUnreadableFolders) {
+  EXPECT_THROW(BackgroundLibrary::FromFolder("/nonexistent/backgrounds"), InputError);
+  const fs::path empty = fs::temp_directory_path() / "yardstick_empty_backgrounds";
+  fs::create_directories(empty);
+  EXPECT_THROW(BackgroundLibrary::FromFolder(empty), InputError);
+  const fs::path broken = fs::temp_directory_path() / "yardstick_broken_backgrounds";
+  fs::create_directories(broken);
+  std::FILE* f = std::fopen((broken / "bad.png").c_str(), "wb");
+  std::fputs("not a png", f);
+  std::fclose(f);
+  EXPECT_THROW(BackgroundLibrary::FromFolder(broken), InputError);
+}
+
+}  // namespace
+}  // namespace yardstick
