@@ -1,0 +1,20 @@
+#pragma once
+
+#include <optional>
+
+#include <opencv2/core.hpp>
+
+#include "estimator/detection.h"
+#include "estimator/quad_fit.h"
+
+namespace yardstick {
+
+// Rectifies the quad by homography, decodes it with ZXing-cpp, orients the quad from the
+// decoded symbol (TL, TR, BR, BL), and locates the data-zone points (three finder centres and
+// the alignment centre) to sub-pixel accuracy: predicted through the module grid, refined by
+// template matching in a locally rectified patch, then re-predicted through the homography
+// of the refined points. The centre is the symbol centre through that homography.
+// Returns nothing when the quad does not decode as a 29-module symbol.
+std::optional<CodeDetection> ReadCode(const cv::Mat& gray, const ImageQuad& quad);
+
+}  // namespace yardstick

@@ -1,0 +1,39 @@
+#pragma once
+
+// What the estimator's front half (frames -> detections) hands the back half (detections ->
+// positions), and what `--detections-out` / `--from-detections` store as JSON lines.
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/camera.h"
+
+namespace yardstick {
+
+// One decoded code in one frame. All points are raw image pixels (distorted, as detected),
+// OpenCV convention.
+struct CodeDetection {
+  std::string payload;                      // decoded text, untrusted (may be outside the schema)
+  std::array<Eigen::Vector2d, 4> quad;      // approxPolyDP quad as the paper fits it: TL, TR, BR, BL
+  std::array<Eigen::Vector2d, 4> datazone;  // TL finder, TR finder, BL finder, alignment centres
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // symbol centre through the homography
+};
+
+struct FrameDetections {
+  int frame_index = 0;
+  double timestamp_s = 0.0;
+  std::vector<CodeDetection> codes;
+  int candidates = 0;  // QR areas the segmenter found (decoded or not), for the report
+};
+
+// Line 1 of a detections file.
+struct DetectionsHeader {
+  CameraModel camera;
+  std::string source;     // "run:<dir>", "video:<file>", "images:<dir>", "memory"
+  std::string segmenter;  // "classical", "oracle", "onnx:<file>", ...
+};
+
+}  // namespace yardstick

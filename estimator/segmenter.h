@@ -1,0 +1,27 @@
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+#include "core/frame_source.h"
+
+namespace yardstick {
+
+// Finds QR areas in a frame. The mask is 8UC1, 255 on what the segmenter takes for symbol
+// areas (quiet zone excluded), 0 elsewhere. Implementations are stateless per frame so frames
+// can be segmented in parallel, each thread calling Segment on the same instance.
+class Segmenter {
+ public:
+  virtual ~Segmenter() = default;
+  virtual cv::Mat Segment(const Frame& frame) const = 0;
+  virtual std::string name() const = 0;
+};
+
+// `classical` (finder patterns, no model), `oracle` (the run folder's instance masks: needs
+// `run_dir`), `onnx:FILE` (a network through cv::dnn). Throws InputError for unknown specs.
+std::unique_ptr<Segmenter> MakeSegmenter(const std::string& spec, const std::filesystem::path& run_dir);
+
+}  // namespace yardstick

@@ -1,0 +1,103 @@
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include <opencv2/imgproc.hpp>
+
+#include "core/marker_geometry.h"
+#include "core/qr_raster.h"
+#include "core/qr_symbol.h"
+#include "estimator/classical_segmenter.h"
+#include "estimator/front_half.h"
+
+namespace yardstick {
+namespace {
+
+// A frame with one code warped by a known homography; the truth is that homography applied
+// to the sheet points, computed independently of the detector.
+struct SyntheticView {
+  Frame frame;
+  cv::Matx33d image_from_sheet;
+};
+
+SyntheticView MakeView(const std::string& payload, std::vector<cv::Point2f> symbol_corners, int ppm = 10) {
+  const cv::Mat raster = RasterizeQrSymbol(EncodeQrSymbol(payload), ppm, 4);
+  // Sheet (u, v) is raster pixel (u + 4) * ppm - 0.5.
+  const cv::Matx33d raster_from_sheet(ppm, 0, 4 * ppm - 0.5, 0, ppm, 4 * ppm - 0.5, 0, 0, 1);
+  const std::vector<cv::Point2f> sheet = {{0, 0}, {29, 0}, {29, 29}, {0, 29}};
+  const cv::Matx33d image_from_sheet = cv::getPerspectiveTransform(sheet, symbol_corners);
+  cv::Mat background(720, 960, CV_8UC1, cv::Scalar(120));
+  cv::Mat warped;
+  cv::warpPerspective(raster, warped, image_from_sheet * raster_from_sheet.inv(), background.size(), cv::INTER_AREA,
+                      cv::BORDER_CONSTANT, cv::Scalar(120));
+  cv::Mat image;
+  cv::cvtColor(warped, image, cv::COLOR_GRAY2BGR);
+  SyntheticView view;
+  view.frame.image = image;
+  view.image_from_sheet = image_from_sheet;
+  return view;
+}
+
+cv::Point2d Apply(const cv::Matx33d& h, double u, double v) {
+  const cv::Vec3d q = h * cv::Vec3d(u, v, 1);
+  return {q[0] / q[2], q[1] / q[2]};
+}
+
+TEST(DetectorTest, KeypointOrderAndAccuracyInEveryOrientation) {
+  const std::string payload = "YS1:G:0:+0:+0:+0:0:200";
+  const ClassicalSegmenter segmenter;
+  for (int quarter = 0; quarter < 4; ++quarter) {
+    std::vector<cv::Point2f> corners = {{300, 200}, {620, 240}, {600, 540}, {280, 520}};
+    std::rotate(corners.begin(), corners.begin() + quarter, corners.end());
+    const SyntheticView view = MakeView(payload, corners);
+    const FrameDetections detections = DetectCodes(view.frame, segmenter);
+    ASSERT_EQ(detections.codes.size(), 1u) << "quarter " << quarter;
+    const CodeDetection& code = detections.codes[0];
+    EXPECT_EQ(code.payload, payload);
+    const auto quad_sheet = QuadCornersInSheet();
+    for (int i = 0; i < 4; ++i) {
+      // The contour quad's vertices are boundary pixels of the mask (integers), as approxPolyDP
+      // fits them in the paper: within a pixel or two of the true corner.
+      EXPECT_LT(cv::norm(cv::Point2d(code.quad[i].x(), code.quad[i].y()) -
+                         Apply(view.image_from_sheet, quad_sheet[i].x(), quad_sheet[i].y())),
+                2.5)
+          << "quarter " << quarter << " corner " << i;
+    }
+    const auto zone_sheet = DataZoneInSheet();
+    for (int i = 0; i < 4; ++i) {
+      EXPECT_LT(cv::norm(cv::Point2d(code.datazone[i].x(), code.datazone[i].y()) -
+                         Apply(view.image_from_sheet, zone_sheet[i].x(), zone_sheet[i].y())),
+                0.25)
+          << "quarter " << quarter << " data-zone point " << i;
+    }
+    EXPECT_LT(cv::norm(cv::Point2d(code.centre.x(), code.centre.y()) - Apply(view.image_from_sheet, 14.5, 14.5)), 0.25);
+  }
+}
+
+TEST(DetectorTest, FindsSeveralSmallCodesAndIgnoresClutter) {
+  cv::Mat image(900, 1200, CV_8UC1, cv::Scalar(140));
+  // Clutter: a checkerboard and text.
+  for (int r = 0; r < 8; ++r) {
+    for (int c = 0; c < 8; ++c) {
+      if ((r + c) % 2) cv::rectangle(image, cv::Rect(900 + 20 * c, 600 + 20 * r, 20, 20), cv::Scalar(20), cv::FILLED);
+    }
+  }
+  cv::putText(image, "SKU 1234 LOT 77", cv::Point(40, 860), cv::FONT_HERSHEY_SIMPLEX, 1.5, cv::Scalar(10), 3);
+  std::vector<std::string> payloads;
+  for (int i = 0; i < 12; ++i) {
+    payloads.push_back("YS1:I:BOX" + std::to_string(i));
+    const cv::Mat raster = RasterizeQrSymbol(EncodeQrSymbol(payloads.back()), 3, 4);  // 3 px per module
+    const int x = 30 + (i % 6) * 140, y = 30 + (i / 6) * 200;
+    raster.copyTo(image(cv::Rect(x, y, raster.cols, raster.rows)));
+  }
+  Frame frame;
+  cv::cvtColor(image, frame.image, cv::COLOR_GRAY2BGR);
+  const FrameDetections detections = DetectCodes(frame, ClassicalSegmenter());
+  std::set<std::string> found;
+  for (const CodeDetection& c : detections.codes) found.insert(c.payload);
+  EXPECT_EQ(found.size(), payloads.size());
+  for (const std::string& p : payloads) EXPECT_TRUE(found.count(p)) << p;
+}
+
+}  // namespace
+}  // namespace yardstick
