@@ -33,6 +33,8 @@ configure_file(core/version.h.in ${CMAKE_BINARY_DIR}/generated/yardstick/version
 
 add_subdirectory(core)
 add_subdirectory(generator)
+add_subdirectory(estimator)
+add_subdirectory(eval)
 if(YARDSTICK_BUILD_RENDERER)
   add_subdirectory(renderer)
 endif()

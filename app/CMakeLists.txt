@@ -1,7 +1,21 @@
 add_executable(yardstick
+  estimate_command.cc
+  eval_command.cc
   generate_command.cc
   main.cc
 )
-target_link_libraries(yardstick PRIVATE yardstick::core yardstick::generator CLI11::CLI11)
+target_link_libraries(yardstick PRIVATE
+  yardstick::core yardstick::generator yardstick::detector yardstick::estimator yardstick::eval CLI11::CLI11)
+# `render` needs the render pipeline (scene model + sensor model); the OSMesa backend is linked
+# when renderer/gl provides it.
+if(TARGET yardstick::render_pipeline)
+  target_sources(yardstick PRIVATE render_command.cc)
+  target_link_libraries(yardstick PRIVATE yardstick::renderer yardstick::render_pipeline)
+  target_compile_definitions(yardstick PRIVATE YARDSTICK_HAVE_RENDER=1)
+  if(TARGET yardstick::renderer_gl)
+    target_link_libraries(yardstick PRIVATE yardstick::renderer_gl)
+    target_compile_definitions(yardstick PRIVATE YARDSTICK_HAVE_GL=1)
+  endif()
+endif()
 # The binary lands at build/yardstick, where README and scripts expect it.
 set_target_properties(yardstick PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -13,5 +13,10 @@ namespace yardstick {
 using CommandAction = std::function<int()>;
 
 void RegisterGenerateCommand(CLI::App& app, CommandAction& action);
+void RegisterEstimateCommand(CLI::App& app, CommandAction& action);
+void RegisterEvalCommand(CLI::App& app, CommandAction& action);
+#if YARDSTICK_HAVE_RENDER
+void RegisterRenderCommand(CLI::App& app, CommandAction& action);
+#endif
 
 }  // namespace yardstick

@@ -17,6 +17,11 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   CommandAction action;
   RegisterGenerateCommand(app, action);
+#if YARDSTICK_HAVE_RENDER
+  RegisterRenderCommand(app, action);
+#endif
+  RegisterEstimateCommand(app, action);
+  RegisterEvalCommand(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -27,6 +27,9 @@ Json ReadJsonFile(const std::filesystem::path& path) {
     return Json::parse(buffer.str());
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError("'" + path.string() + "' is not valid JSON (byte " + std::to_string(e.byte) + "): " + e.what());
+  } catch (const nlohmann::json::exception& e) {
+    // out_of_range for numbers beyond a double, among others.
+    throw InputError("'" + path.string() + "' cannot be read as JSON: " + e.what());
   }
 }
 

@@ -17,8 +17,12 @@ namespace yardstick {
 // OpenCV convention.
 struct CodeDetection {
   std::string payload;                      // decoded text, untrusted (may be outside the schema)
-  std::array<Eigen::Vector2d, 4> quad;      // approxPolyDP quad as the paper fits it: TL, TR, BR, BL
-  std::array<Eigen::Vector2d, 4> datazone;  // TL finder, TR finder, BL finder, alignment centres
+  // approxPolyDP quad as the paper fits it: TL, TR, BR, BL.
+  std::array<Eigen::Vector2d, 4> quad = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(),
+                                         Eigen::Vector2d::Zero()};
+  // TL finder, TR finder, BL finder, alignment centres.
+  std::array<Eigen::Vector2d, 4> datazone = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(),
+                                             Eigen::Vector2d::Zero()};
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // symbol centre through the homography
 };
 

@@ -76,7 +76,11 @@ struct TrajectoryKeyframe {
 struct Scene {
   std::string name;
   std::filesystem::path source_file;
+  // `render --seed`: seeds the sensor model, and the layout and flight jitter unless the scene
+  // file fixes `layout_seed` itself (then layout_seed_fixed is true).
+  uint64_t seed = 0;
   uint64_t layout_seed = 0;
+  bool layout_seed_fixed = false;
   CameraModel camera;
   double fps = 30.0;
   int frame_count = 0;  // frames in the full flight

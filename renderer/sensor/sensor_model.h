@@ -7,12 +7,17 @@
 
 #include "core/camera.h"
 #include "renderer/scene.h"
+#include "renderer/sensor/ideal_canvas.h"
 
 namespace yardstick {
 
 // Turns ideal pinhole renders into what the scene's camera delivers: sensor effects of
 // SensorSpec (seeded per frame) and the camera's lens distortion. Deterministic: the same
 // (spec, camera, seed, frame index, input) gives the same bytes.
+//
+// Ideal inputs are pinhole images of IdealCanvas(camera) (ideal_canvas.h: larger than the
+// camera when it has distortion, so barrel distortion finds its corners), or of the camera's own
+// size (then sources outside the frame repeat the border). Outputs are always the camera's size.
 class SensorModel {
  public:
   SensorModel(const SensorSpec& spec, const CameraModel& camera, uint64_t seed);
@@ -24,18 +29,31 @@ class SensorModel {
   // Averages sub-frame renders (8UC3) into one exposure.
   static cv::Mat AverageSubframes(const std::vector<cv::Mat>& subframes);
 
-  // Gain, exposure jitter, vignetting, defocus, lens distortion, noise, compression
+  // Exposure jitter, defocus, lens distortion, vignetting, noise, gain, compression
   // (whichever the spec enables; only distortion when spec.enabled is false).
   cv::Mat ApplyToImage(const cv::Mat& ideal_bgr, int frame_index) const;
 
   // Lens distortion alone, nearest-neighbour, for instance masks (16UC1) and depth (32FC1).
   cv::Mat DistortLabels(const cv::Mat& ideal_labels) const;
 
+  const CameraModel& ideal_canvas() const { return canvas_; }
+
  private:
+  // Distorted camera pixel -> ideal pixel of a pinhole image of `ideal_size`.
+  struct DistortionMap {
+    cv::Size ideal_size;
+    cv::Mat x, y;
+  };
+  // The map for an ideal image of this size; nullptr when no remap is needed. Throws
+  // std::invalid_argument for a size that is neither the canvas nor the camera.
+  const DistortionMap* MapFor(cv::Size ideal_size) const;
+
   SensorSpec spec_;
   CameraModel camera_;
+  CameraModel canvas_;
   uint64_t seed_;
-  cv::Mat map_x_, map_y_;  // distorted pixel -> ideal pixel, empty without distortion
+  DistortionMap canvas_map_, camera_map_;  // empty without distortion
+  cv::Mat vignette_;  // 32FC3 gain per camera pixel, empty without vignetting
 };
 
 }  // namespace yardstick

@@ -1,0 +1,122 @@
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "app/command.h"
+#include "core/error.h"
+#include "core/frame_source.h"
+#include "core/json_io.h"
+#include "estimator/detections_io.h"
+#include "estimator/estimate_io.h"
+#include "estimator/frame_sources.h"
+#include "estimator/front_half.h"
+#include "estimator/position_estimator.h"
+#include "estimator/segmenter.h"
+
+namespace fs = std::filesystem;
+
+namespace yardstick {
+namespace {
+
+struct EstimateFlags {
+  std::string run, video, images, camera, from_detections;
+  std::string out, detections_out;
+  std::string segmenter = "classical";
+  std::string keypoints = "datazone";
+  std::string pnp = "ippe";
+  bool no_dbscan = false, no_correction = false, quiet = false;
+  double fps = 30.0;
+  int jobs = 0;
+  EstimatorOptions options;
+};
+
+int RunEstimate(EstimateFlags& flags) {
+  const int sources = !flags.run.empty() + !flags.video.empty() + !flags.images.empty() + !flags.from_detections.empty();
+  if (sources != 1) throw InputError("give exactly one of --run, --video, --images, --from-detections");
+  if ((!flags.video.empty() || !flags.images.empty()) && flags.camera.empty()) {
+    throw InputError("--video and --images need --camera camera.yaml");
+  }
+  EstimatorOptions& options = flags.options;
+  options.keypoints = ParseKeypointSet(flags.keypoints);
+  options.pnp = ParsePnpMethod(flags.pnp);
+  options.use_dbscan = !flags.no_dbscan;
+  options.use_correction = !flags.no_correction;
+  options.num_threads = flags.jobs;
+  options.Check();
+  if (fs::is_directory(flags.out)) throw InputError("--out '" + flags.out + "' is a folder; expected a file name");
+
+  DetectionsHeader header;
+  std::vector<FrameDetections> frames;
+  Json front_timings = Json::object();
+  if (!flags.from_detections.empty()) {
+    DetectionsFile file = ReadDetectionsFile(flags.from_detections);
+    header = std::move(file.header);
+    frames = std::move(file.frames);
+  } else {
+    std::unique_ptr<FrameSource> source;
+    if (!flags.run.empty()) {
+      source = OpenRunFolderFrames(flags.run);
+    } else if (!flags.video.empty()) {
+      source = OpenVideoFrames(flags.video, flags.camera);
+    } else {
+      source = OpenImageFolderFrames(flags.images, flags.camera, flags.fps);
+    }
+    const std::unique_ptr<Segmenter> segmenter = MakeSegmenter(flags.segmenter, flags.run);
+    header.camera = source->camera();
+    header.source = source->description();
+    header.segmenter = segmenter->name();
+    FrontHalfOptions front;
+    front.jobs = flags.jobs;
+    front.quiet = flags.quiet;
+    const auto start = std::chrono::steady_clock::now();
+    frames = RunFrontHalf(*source, *segmenter, front);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    front_timings = {{"front_half_ms", seconds * 1000.0}, {"front_half_frames_per_second", frames.size() / std::max(seconds, 1e-9)}};
+    if (!flags.detections_out.empty()) WriteDetectionsFile(flags.detections_out, header, frames);
+  }
+  const EstimateResult result = EstimatePositions(header, frames, options);
+  WriteEstimateJson(flags.out, header, options, result, front_timings);
+
+  int located = 0;
+  for (const InventoryEstimate& code : result.inventory) located += code.status == InventoryStatus::kOk;
+  std::printf("%zu frames (%d with a drone pose), %zu inventory codes, %d located -> %s\n", frames.size(),
+              result.frames_with_pose, result.inventory.size(), located, flags.out.c_str());
+  if (result.payloads_outside_schema > 0) {
+    std::printf("%d decoded payloads were outside the YS1 schema and ignored\n", result.payloads_outside_schema);
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void RegisterEstimateCommand(CLI::App& app, CommandAction& action) {
+  auto flags = std::make_shared<EstimateFlags>();
+  CLI::App* cmd = app.add_subcommand(
+      "estimate",
+      "Locate inventory codes in 3D from drone video (the paper's pipeline): segment, fit quads, decode, PnP on the "
+      "ground code, DBSCAN over drone positions, rays, sin-weighted pair midpoints.");
+  cmd->add_option("--run", flags->run, "A run folder (frames/ and camera.yaml)");
+  cmd->add_option("--video", flags->video, "A video file (needs --camera)");
+  cmd->add_option("--images", flags->images, "A folder of images in name order (needs --camera)");
+  cmd->add_option("--camera", flags->camera, "camera.yaml (OpenCV FileStorage) for --video / --images");
+  cmd->add_option("--fps", flags->fps, "Frame rate of --images, for timestamps")->default_val(30.0);
+  cmd->add_option("--from-detections", flags->from_detections, "Run the back half alone on a saved detections file");
+  cmd->add_option("--out", flags->out, "estimate.json to write")->required();
+  cmd->add_option("--detections-out", flags->detections_out, "Also save the detections (JSON lines)");
+  cmd->add_option("--segmenter", flags->segmenter, "classical | oracle (run folders only)")->default_str("classical");
+  cmd->add_option("--keypoints", flags->keypoints, "PnP keypoints of the ground code: quad | datazone")->default_str("datazone");
+  cmd->add_option("--pnp", flags->pnp, "epnp (the paper's) | ippe | ippe_square | sqpnp | iterative")->default_str("ippe");
+  cmd->add_flag("--no-dbscan", flags->no_dbscan, "Keep every frame (no DBSCAN over drone positions)");
+  cmd->add_flag("--no-correction", flags->no_correction, "Plain mean of pair midpoints instead of the sin-weighted one");
+  cmd->add_option("--dbscan-eps", flags->options.dbscan_eps, "DBSCAN radius, metres")->default_val(0.2);
+  cmd->add_option("--dbscan-min-pts", flags->options.dbscan_min_pts, "DBSCAN minPts (counts the point itself)")->default_val(3);
+  cmd->add_option("--jobs", flags->jobs, "Worker threads, 0 = all cores (output does not depend on it)")->default_val(0);
+  cmd->add_flag("--quiet", flags->quiet, "No progress line");
+  cmd->callback([flags, &action] { action = [flags] { return RunEstimate(*flags); }; });
+}
+
+}  // namespace yardstick

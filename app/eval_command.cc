@@ -1,0 +1,149 @@
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <memory>
+#include <sstream>
+
+#include "app/command.h"
+#include "core/error.h"
+#include "core/json_io.h"
+#include "core/atomic_write.h"
+#include "estimator/detections_io.h"
+#include "estimator/estimate_io.h"
+#include "estimator/frame_sources.h"
+#include "estimator/front_half.h"
+#include "estimator/segmenter.h"
+#include "eval/ablation.h"
+#include "eval/run_truth.h"
+#include "eval/score.h"
+
+namespace yardstick {
+namespace {
+
+struct ScoreFlags {
+  std::string run, estimate, out;
+};
+
+Json ScoreJson(const ScoreReport& report) {
+  Json codes = Json::array();
+  for (const CodeScore& code : report.codes) {
+    codes.push_back({{"marker", code.marker_id},
+                     {"payload", code.payload},
+                     {"status", code.status},
+                     {"error_m", code.error_m ? Json(*code.error_m) : Json(nullptr)}});
+  }
+  const ErrorStats& e = report.errors;
+  return {{"located", e.count},
+          {"codes", static_cast<int>(report.codes.size())},
+          {"error_m", {{"mean", e.mean}, {"sd", e.sd}, {"median", e.median}, {"p90", e.p90}, {"max", e.max}}},
+          {"unknown_payloads", report.unknown_payloads},
+          {"per_code", codes}};
+}
+
+int RunScore(const ScoreFlags& flags) {
+  const std::vector<TruthMarker> truth = ReadRunTruth(flags.run);
+  const std::vector<EstimatedPosition> estimate = ReadEstimatedPositions(flags.estimate);
+  const ScoreReport report = ScoreEstimate(truth, estimate);
+  std::printf("%-8s %-32s %-18s %s\n", "marker", "payload", "status", "error (m)");
+  for (const CodeScore& code : report.codes) {
+    char error[32] = "-";
+    if (code.error_m) std::snprintf(error, sizeof(error), "%.4f", *code.error_m);
+    std::printf("%-8s %-32s %-18s %s\n", code.marker_id.c_str(), code.payload.c_str(), code.status.c_str(), error);
+  }
+  const ErrorStats& e = report.errors;
+  std::printf("located %d of %zu inventory codes: error mean %.4f m, SD %.4f m, median %.4f m, p90 %.4f m, max %.4f m\n",
+              e.count, report.codes.size(), e.mean, e.sd, e.median, e.p90, e.max);
+  if (report.unknown_payloads > 0) std::printf("%d estimated payloads match no marker of the run\n", report.unknown_payloads);
+  if (!flags.out.empty()) WriteJsonAtomic(flags.out, ScoreJson(report));
+  return kExitOk;
+}
+
+struct AblationFlags {
+  std::vector<std::string> runs;
+  std::string out;
+  std::string pnp = "epnp,ippe";
+  std::string segmenter = "classical";
+  int jobs = 0;
+  bool quiet = false, overwrite = false;
+  AblationOptions options;
+};
+
+std::vector<PnpMethod> ParsePnpList(const std::string& text) {
+  std::vector<PnpMethod> list;
+  std::stringstream items(text);
+  std::string item;
+  while (std::getline(items, item, ',')) {
+    if (!item.empty()) list.push_back(ParsePnpMethod(item));
+  }
+  if (list.empty()) throw InputError("--pnp = '" + text + "': give a comma-separated list such as epnp,ippe");
+  return list;
+}
+
+int RunAblationCommand(AblationFlags& flags) {
+  flags.options.pnp = ParsePnpList(flags.pnp);
+  flags.options.Check();
+  CheckOutputDirectory(flags.out, flags.overwrite, "--out");
+  // Read and check every run before the long work starts.
+  std::vector<AblationRun> runs;
+  std::vector<std::unique_ptr<FrameSource>> sources;
+  for (const std::string& run_dir : flags.runs) {
+    AblationRun run;
+    run.run_dir = run_dir;
+    run.truth = ReadRunTruth(run_dir);
+    sources.push_back(OpenRunFolderFrames(run_dir));
+    runs.push_back(std::move(run));
+  }
+  StagedDirectory staged(flags.out, flags.overwrite);
+  for (size_t i = 0; i < runs.size(); ++i) {
+    // One detection pass per run; every variant and solver reuses it.
+    const std::unique_ptr<Segmenter> segmenter = MakeSegmenter(flags.segmenter, runs[i].run_dir);
+    runs[i].header.camera = sources[i]->camera();
+    runs[i].header.source = sources[i]->description();
+    runs[i].header.segmenter = segmenter->name();
+    FrontHalfOptions front;
+    front.jobs = flags.jobs;
+    front.quiet = flags.quiet;
+    runs[i].frames = RunFrontHalf(*sources[i], *segmenter, front);
+    WriteDetectionsFile(staged.staging() / ("detections_" + std::to_string(i) + ".jsonl"), runs[i].header, runs[i].frames);
+  }
+  const std::vector<AblationCell> cells = RunAblation(runs, flags.options);
+  const std::vector<std::string> findings = AblationFindings(cells);
+  const std::string markdown = AblationMarkdown(cells, findings, runs);
+  WriteFileAtomic(staged.staging() / "ablation.md", markdown);
+  WriteFileAtomic(staged.staging() / "ablation.csv", AblationCsv(cells));
+  WriteJsonAtomic(staged.staging() / "ablation.json", AblationJson(cells, findings, runs));
+  staged.Commit();
+  std::fputs(markdown.c_str(), stdout);
+  std::printf("\nreport: %s (ablation.md, ablation.csv, ablation.json, detections_*.jsonl)\n", flags.out.c_str());
+  return kExitOk;
+}
+
+}  // namespace
+
+void RegisterEvalCommand(CLI::App& app, CommandAction& action) {
+  CLI::App* eval = app.add_subcommand("eval", "Score estimates against ground truth");
+  eval->require_subcommand(1);
+  auto flags = std::make_shared<ScoreFlags>();
+  CLI::App* score = eval->add_subcommand("score", "Per-code position errors of an estimate against a run's markers.json");
+  score->add_option("--run", flags->run, "The run folder the estimate was made from")->required();
+  score->add_option("--estimate", flags->estimate, "estimate.json")->required();
+  score->add_option("--out", flags->out, "Also write the scores as JSON");
+  score->callback([flags, &action] { action = [flags] { return RunScore(*flags); }; });
+
+  auto ablation_flags = std::make_shared<AblationFlags>();
+  CLI::App* ablation = eval->add_subcommand(
+      "ablation", "The paper's Table 2: Base, Proposed, w/o DBSCAN, w/o Correction x quad, data zone, per PnP solver, "
+                  "from one detection pass per run, scored against ground truth");
+  ablation->add_option("--run", ablation_flags->runs, "Run folders (errors are pooled over all)")->required()->expected(1, -1);
+  ablation->add_option("--out", ablation_flags->out, "Report folder: ablation.md, ablation.csv, ablation.json")->required();
+  ablation->add_option("--pnp", ablation_flags->pnp, "Comma-separated PnP solvers")->default_str("epnp,ippe");
+  ablation->add_option("--segmenter", ablation_flags->segmenter, "classical | oracle")->default_str("classical");
+  ablation->add_option("--dbscan-eps", ablation_flags->options.dbscan_eps, "DBSCAN radius, metres")->default_val(0.2);
+  ablation->add_option("--dbscan-min-pts", ablation_flags->options.dbscan_min_pts, "DBSCAN minPts")->default_val(3);
+  ablation->add_option("--jobs", ablation_flags->jobs, "Worker threads, 0 = all cores")->default_val(0);
+  ablation->add_flag("--overwrite", ablation_flags->overwrite, "Replace an existing report folder");
+  ablation->add_flag("--quiet", ablation_flags->quiet, "No progress line");
+  ablation->callback([ablation_flags, &action] { action = [ablation_flags] { return RunAblationCommand(*ablation_flags); }; });
+}
+
+}  // namespace yardstick

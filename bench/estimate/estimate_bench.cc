@@ -1,0 +1,78 @@
+// Back-half time (detections -> positions) for one inventory code seen with the ground code in
+// 50, 250, 1,000 and 5,000 frames, and the pair loop alone (5,000 rays = 12.5 M pairs) at 1 and
+// 2 threads. Synthetic detections: the paper_yard orbit over a 60 degree arc, exact projections.
+// Usage: estimate_bench [REPEATS]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include "estimator/position_estimator.h"
+#include "estimator/triangulation.h"
+#include "synthetic_detections.h"
+
+using namespace yardstick;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double Ms(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;
+  std::printf("back half, one code, variant proposed (pnp ippe, keypoints quad, DBSCAN 0.2/3, sin weights)\n");
+  std::printf("%8s %10s %10s %10s %12s %10s %12s\n", "frames", "pairs", "pose_ms", "dbscan_ms", "triang_ms", "total_ms",
+              "error_m");
+  for (int n : {50, 250, 1000, 5000}) {
+    testing::SyntheticScene scene;
+    scene.T_world_camera = testing::OrbitPoses(n, 0.8, 1.3, -30.0, 60.0, 1.6);
+    scene.inventory = {{"YS1:I:BENCH", Eigen::Vector3d(-2.2, 0.0, 0.8)}};
+    const DetectionsHeader header = testing::SyntheticHeader(scene);
+    const std::vector<FrameDetections> frames = testing::SyntheticDetections(scene);
+    EstimatorOptions options;
+    EstimateResult best;
+    double best_total = 1e300;
+    for (int r = 0; r < repeats; ++r) {
+      const Clock::time_point t0 = Clock::now();
+      EstimateResult result = EstimatePositions(header, frames, options);
+      const double total = Ms(t0, Clock::now());
+      if (total < best_total) {
+        best_total = total;
+        best = std::move(result);
+      }
+    }
+    const InventoryEstimate& e = best.inventory.at(0);
+    std::printf("%8d %10lld %10.2f %10.2f %12.2f %10.2f %12.3g   (%s, %d frames used)\n", n,
+                static_cast<long long>(e.pairs_used), best.timings.pose_ms, best.timings.dbscan_ms,
+                best.timings.triangulation_ms, best_total, (e.position - scene.inventory[0].position).norm(),
+                std::string(ToString(e.status)).c_str(), e.frames_used);
+  }
+
+  // The pair loop alone on 5,000 random rays.
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<Ray> rays(5000);
+  for (Ray& ray : rays) {
+    ray.origin = Eigen::Vector3d(g(rng), g(rng), 1.3 + 0.1 * g(rng));
+    ray.direction = (Eigen::Vector3d(-2.2, 0, 0.8) - ray.origin + 0.01 * Eigen::Vector3d(g(rng), g(rng), g(rng))).normalized();
+  }
+  for (int threads : {1, 2}) {
+    TriangulationOptions options;
+    options.num_threads = threads;
+    double best = 1e300;
+    TriangulationResult result;
+    for (int r = 0; r < repeats; ++r) {
+      const Clock::time_point t0 = Clock::now();
+      result = TriangulateRays(rays, options);
+      best = std::min(best, Ms(t0, Clock::now()));
+    }
+    std::printf("pair loop: 5000 rays, %lld pairs, %d thread(s): %.1f ms (%.2f ns/pair)\n",
+                static_cast<long long>(result.pairs_used), threads, best, best * 1e6 / result.pairs_used);
+  }
+  return 0;
+}

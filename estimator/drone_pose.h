@@ -1,0 +1,74 @@
+#pragma once
+
+// Per frame: which decoded codes are ground codes, inventory codes or outside the payload
+// schema, and the drone's world pose from the ground code (DESIGN.md §3, §5).
+
+#include <array>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/camera.h"
+#include "core/payload.h"
+#include "core/pose.h"
+#include "estimator/detection.h"
+#include "estimator/pnp.h"
+
+namespace yardstick {
+
+// Signed area of a 4-point polygon (shoelace), in square pixels; its absolute value ranks
+// codes by size in the image.
+double QuadArea(const std::array<Eigen::Vector2d, 4>& quad);
+
+// The decoded codes of one frame sorted by what their payload says.
+struct ClassifiedCodes {
+  struct Ground {
+    int code = 0;  // index into FrameDetections::codes
+    GroundPayload payload;
+  };
+  struct Inventory {
+    int code = 0;
+    std::string payload;  // the full payload text, `YS1:I:<item>`
+    std::string item;
+  };
+  // Ground codes by decreasing image area, ties in detection order (the order tried for PnP).
+  std::vector<Ground> ground;
+  // One entry per distinct inventory payload, sorted by payload text; when a payload is decoded
+  // twice in a frame the larger one in the image is kept (ties: the first detected).
+  std::vector<Inventory> inventory;
+  int outside_schema = 0;   // payloads ParsePayload rejects
+  int duplicates = 0;       // inventory detections dropped as repeats of a payload in the frame
+};
+ClassifiedCodes ClassifyCodes(const FrameDetections& frame);
+
+enum class FramePoseStatus {
+  kOk,
+  kNoGroundCode,  // no decoded code with a ground payload in the schema
+  kPnpFailed,     // every ground code's PnP failed (see PnpStatus)
+};
+std::string_view ToString(FramePoseStatus status);
+
+struct FramePose {
+  FramePoseStatus status = FramePoseStatus::kNoGroundCode;
+  int ground_code = -1;                     // index into FrameDetections::codes of the code used
+  std::string ground_payload;               // its payload text
+  PnpStatus pnp_status = PnpStatus::kOk;    // of the last ground code tried, when kPnpFailed
+  Pose T_camera_marker = Pose::Identity();  // valid when kOk
+  Pose T_world_camera = Pose::Identity();   // valid when kOk
+  Eigen::Vector3d drone_position = Eigen::Vector3d::Zero();  // world, valid when kOk
+  double rms_reprojection_px = 0.0;
+};
+
+// T_world_camera = T_world_marker * T_camera_marker^-1.
+Pose CameraPoseInWorld(const Pose& T_world_marker, const Pose& T_camera_marker);
+
+// The drone's pose in one frame. When several ground codes are decoded, the largest in the
+// image is used (it has the most pixels per metre, so the best-conditioned pose); when its PnP
+// fails, the next largest, and so on. The choice depends on the detections alone, so it is
+// deterministic.
+FramePose EstimateFramePose(const FrameDetections& frame, const ClassifiedCodes& codes, const CameraModel& camera,
+                            KeypointSet keypoints, PnpMethod method);
+
+}  // namespace yardstick

@@ -1,0 +1,160 @@
+#include "estimator/estimate_io.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "core/error.h"
+
+namespace yardstick {
+namespace {
+
+double Finite(double v, const char* what) {
+  if (!std::isfinite(v)) throw std::invalid_argument(std::string("estimate.json: non-finite ") + what);
+  return v;
+}
+
+Json FinitePose(const Pose& pose, const char* what) {
+  if (!pose.matrix().allFinite()) throw std::invalid_argument(std::string("estimate.json: non-finite ") + what);
+  return PoseToJson(pose);
+}
+
+Json Vector(const Eigen::Vector3d& v, const char* what) {
+  return Json::array({Finite(v.x(), what), Finite(v.y(), what), Finite(v.z(), what)});
+}
+
+}  // namespace
+
+Json EstimateToJson(const DetectionsHeader& header, const EstimatorOptions& options, const EstimateResult& result) {
+  Json variant = Json::object();
+  variant["name"] = VariantName(options);
+  variant["keypoints"] = ToString(options.keypoints);
+  variant["pnp"] = ToString(options.pnp);
+  variant["pnp_used"] = ToString(result.pnp_used);  // ippe where ippe_square meets data-zone points
+  variant["dbscan"] = options.use_dbscan;
+  variant["correction"] = options.use_correction;
+  variant["dbscan_eps"] = Finite(options.dbscan_eps, "dbscan_eps");
+  variant["dbscan_min_pts"] = options.dbscan_min_pts;
+  variant["min_sin_angle"] = Finite(options.min_sin_angle, "min_sin_angle");
+  variant["min_baseline_m"] = Finite(options.min_baseline_m, "min_baseline_m");
+
+  int estimated = 0;
+  for (const InventoryEstimate& e : result.inventory) estimated += e.status == InventoryStatus::kOk;
+  Json summary = Json::object();
+  summary["frames"] = result.frames.size();
+  summary["frames_with_pose"] = result.frames_with_pose;
+  summary["payloads_outside_schema"] = result.payloads_outside_schema;
+  summary["duplicate_detections"] = result.duplicate_detections;
+  summary["inventory_codes"] = result.inventory.size();
+  summary["estimated"] = estimated;
+
+  Json frames = Json::array();
+  for (const FrameEstimate& f : result.frames) {
+    Json frame = Json::object();
+    frame["frame"] = f.frame_index;
+    frame["status"] = ToString(f.pose.status);
+    if (f.pose.status == FramePoseStatus::kOk) {
+      frame["ground"] = f.pose.ground_payload;
+      frame["T_world_camera"] = FinitePose(f.pose.T_world_camera, "T_world_camera");
+      frame["reprojection_rms_px"] = Finite(f.pose.rms_reprojection_px, "reprojection_rms_px");
+    } else if (f.pose.status == FramePoseStatus::kPnpFailed) {
+      frame["pnp_status"] = ToString(f.pose.pnp_status);
+    }
+    if (f.outside_schema > 0) frame["payloads_outside_schema"] = f.outside_schema;
+    Json codes = Json::array();
+    for (const FrameCodeEstimate& c : f.codes) {
+      Json code = Json::object();
+      code["payload"] = c.payload;
+      if (c.label != FrameCodeEstimate::kNoLabel) code["label"] = c.label;
+      code["kept"] = c.kept;
+      codes.push_back(std::move(code));
+    }
+    frame["inventory"] = std::move(codes);
+    frames.push_back(std::move(frame));
+  }
+
+  Json inventory = Json::array();
+  for (const InventoryEstimate& e : result.inventory) {
+    Json item = Json::object();
+    item["payload"] = e.payload;
+    item["item"] = e.item;
+    item["status"] = ToString(e.status);
+    if (e.status == InventoryStatus::kOk) item["position"] = Vector(e.position, "position");
+    item["frames_seen"] = e.frames_seen;
+    item["frames_counted"] = e.frames_counted;
+    item["frames_used"] = e.frames_used;
+    if (options.use_dbscan) item["clusters"] = e.clusters;
+    item["pairs_used"] = e.pairs_used;
+    inventory.push_back(std::move(item));
+  }
+
+  Json out = Json::object();
+  out["format"] = kEstimateFormat;
+  out["version"] = kEstimateVersion;
+  out["source"] = header.source;
+  out["segmenter"] = header.segmenter;
+  out["variant"] = std::move(variant);
+  out["summary"] = std::move(summary);
+  out["inventory"] = std::move(inventory);
+  out["frames"] = std::move(frames);
+  return out;
+}
+
+Json TimingsToJson(const EstimateTimings& timings) {
+  Json out = Json::object();
+  out["pose_ms"] = timings.pose_ms;
+  out["dbscan_ms"] = timings.dbscan_ms;
+  out["triangulation_ms"] = timings.triangulation_ms;
+  out["back_half_ms"] = timings.total_ms;
+  return out;
+}
+
+void WriteEstimateJson(const std::filesystem::path& path, const DetectionsHeader& header,
+                       const EstimatorOptions& options, const EstimateResult& result, const Json& extra_timings) {
+  Json doc = EstimateToJson(header, options, result);
+  Json timings = TimingsToJson(result.timings);
+  if (extra_timings.is_object()) {
+    for (auto it = extra_timings.begin(); it != extra_timings.end(); ++it) timings[it.key()] = it.value();
+  }
+  doc["timings"] = std::move(timings);
+  WriteJsonAtomic(path, doc);
+}
+
+std::vector<EstimatedPosition> ReadEstimatedPositions(const std::filesystem::path& path) {
+  const std::string where = "estimate file '" + path.string() + "'";
+  Json doc;
+  try {
+    doc = ReadJsonFile(path);
+  } catch (const nlohmann::json::exception& e) {  // ReadJsonFile maps parse errors, not out_of_range
+    throw InputError(where + ": not valid JSON (" + e.what() + ")");
+  }
+  if (!doc.is_object() || doc.value("format", "") != std::string(kEstimateFormat)) {
+    throw InputError(where + ": field 'format' is not '" + kEstimateFormat + "'");
+  }
+  auto inventory = doc.find("inventory");
+  if (inventory == doc.end() || !inventory->is_array()) throw InputError(where + ": field 'inventory' is not an array");
+  std::vector<EstimatedPosition> out;
+  for (size_t i = 0; i < inventory->size(); ++i) {
+    const Json& e = (*inventory)[i];
+    const std::string field = "inventory[" + std::to_string(i) + "]";
+    if (!e.is_object() || !e.contains("payload") || !e["payload"].is_string() || !e.contains("status") ||
+        !e["status"].is_string()) {
+      throw InputError(where + ": field '" + field + "' needs string 'payload' and 'status'");
+    }
+    EstimatedPosition p;
+    p.payload = e["payload"].get<std::string>();
+    p.status = e["status"].get<std::string>();
+    if (p.status == "ok") {
+      const Json& v = e.contains("position") ? e["position"] : Json();
+      if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number()) {
+        throw InputError(where + ": field '" + field + ".position' is not an [x, y, z] array");
+      }
+      p.position = Eigen::Vector3d(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
+    }
+    if (e.contains("frames_used") && e["frames_used"].is_number_integer()) p.frames_used = e["frames_used"].get<int>();
+    if (e.contains("pairs_used") && e["pairs_used"].is_number_integer()) p.pairs_used = e["pairs_used"].get<int64_t>();
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+}  // namespace yardstick

@@ -1,0 +1,69 @@
+#pragma once
+
+// Pose of a planar marker from its 4 keypoints (DESIGN.md §3): cv::solvePnP on undistorted
+// pixels. The math lives here, free of images, so it is tested on synthetic projections.
+
+#include <array>
+#include <string>
+#include <string_view>
+
+#include <Eigen/Core>
+
+#include "core/camera.h"
+#include "core/pose.h"
+#include "estimator/detection.h"
+
+namespace yardstick {
+
+// `--keypoints`: which 4 points of a code feed PnP.
+enum class KeypointSet {
+  kQuad,      // outer symbol corners TL, TR, BR, BL (cyclic)
+  kDataZone,  // TL, TR, BL finder centres and the alignment centre (not cyclic)
+};
+
+// `--pnp`: the cv::solvePnP flag.
+enum class PnpMethod { kEpnp, kIppe, kIppeSquare, kSqpnp, kIterative };
+
+std::string_view ToString(KeypointSet keypoints);
+std::string_view ToString(PnpMethod method);
+// Throw InputError naming the flag and the accepted values.
+KeypointSet ParseKeypointSet(std::string_view text);
+PnpMethod ParsePnpMethod(std::string_view text);
+
+// IPPE_SQUARE needs the square's corners in OpenCV's order (-s/2, s/2), (s/2, s/2), (s/2, -s/2),
+// (-s/2, -s/2), which is exactly our quad order TL, TR, BR, BL in the marker frame. The data-zone
+// points are no such square, so there the generic IPPE (any >= 4 coplanar points) stands in.
+PnpMethod EffectivePnpMethod(PnpMethod requested, KeypointSet keypoints);
+
+// Marker-frame object points of the keypoints; side_m is the symbol side without quiet zone.
+std::array<Eigen::Vector3d, 4> MarkerKeypoints(KeypointSet keypoints, double side_m);
+// The matching image points of a detection (raw, distorted pixels).
+const std::array<Eigen::Vector2d, 4>& DetectionKeypoints(const CodeDetection& code, KeypointSet keypoints);
+
+enum class PnpStatus {
+  kOk,
+  kInvalidInput,   // non-finite image points or a non-positive side
+  kSolverFailed,   // solvePnP returned false or threw
+  kNonFinite,      // the solver returned NaN or inf
+  kBehindCamera,   // a keypoint ends up at depth <= 0: not a physical pose
+};
+std::string_view ToString(PnpStatus status);
+
+struct PnpResult {
+  PnpStatus status = PnpStatus::kSolverFailed;
+  Pose T_camera_marker = Pose::Identity();  // valid when status == kOk
+  double rms_reprojection_px = 0.0;         // in undistorted pixels, valid when kOk
+};
+
+// Solves T_camera_marker from 4 object points (marker frame, metres) and their raw image
+// pixels. Distortion is undone on the points with CameraModel::Undistort and the solver sees
+// undistorted pixels with the camera matrix and zero distortion, so every method works at its
+// usual pixel scale. Never throws and never returns a non-finite pose.
+PnpResult SolveMarkerPose(const std::array<Eigen::Vector3d, 4>& object_points,
+                          const std::array<Eigen::Vector2d, 4>& image_pixels, const CameraModel& camera,
+                          PnpMethod method);
+
+// The camera (drone) position in the marker frame: -R^T t.
+Eigen::Vector3d CameraPositionInMarker(const Pose& T_camera_marker);
+
+}  // namespace yardstick

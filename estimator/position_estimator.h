@@ -1,0 +1,104 @@
+#pragma once
+
+// The estimator's back half: detections -> per-frame drone poses -> per inventory code DBSCAN
+// over drone positions -> rays -> triangulated world position (DESIGN.md §5). Pure: no images,
+// no files; estimate_io.h writes the result.
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/pose.h"
+#include "estimator/detection.h"
+#include "estimator/drone_pose.h"
+#include "estimator/pnp.h"
+
+namespace yardstick {
+
+struct EstimatorOptions {
+  KeypointSet keypoints = KeypointSet::kQuad;  // --keypoints
+  // --pnp. IPPE by default: on exact projections it recovers the pose to ~1e-12 m for both
+  // keypoint sets, where OpenCV 4.6's EPnP (the paper's solver) is > 1 cm off for a large share
+  // of views (bench/estimate/pnp_accuracy_bench, docs).
+  PnpMethod pnp = PnpMethod::kIppe;
+  bool use_dbscan = true;       // --no-dbscan clears it
+  bool use_correction = true;   // --no-correction clears it: plain instead of sin-weighted mean
+  double dbscan_eps = 0.2;      // --dbscan-eps, metres
+  int dbscan_min_pts = 3;       // --dbscan-min-pts
+  // Pair rules (triangulation.h): sin(theta) <= min_sin_angle is parallel; drone positions
+  // within min_baseline_m are the same.
+  double min_sin_angle = 1e-9;
+  double min_baseline_m = 0.0;
+  int num_threads = 0;  // pair loop; 0 = all cores. Never changes the output.
+
+  // Throws InputError naming the bad field (as its CLI flag).
+  void Check() const;
+};
+
+// "base", "proposed", "without_dbscan", "without_correction" (DESIGN.md §5).
+std::string_view VariantName(const EstimatorOptions& options);
+
+// One inventory code as seen in one frame.
+struct FrameCodeEstimate {
+  std::string payload;
+  bool counted = false;  // the frame has a drone pose (a ground code decoded and solved)
+  int label = kNoLabel;  // DBSCAN label among this code's counted frames; kNoLabel without DBSCAN
+  bool kept = false;     // its ray went into the triangulation
+  static constexpr int kNoLabel = -2;
+};
+
+struct FrameEstimate {
+  int frame_index = 0;
+  FramePose pose;  // status, ground code used, T_world_camera, drone position
+  int outside_schema = 0;
+  std::vector<FrameCodeEstimate> codes;  // inventory codes, sorted by payload
+};
+
+enum class InventoryStatus {
+  kOk,
+  kNoGroundFrames,  // never decoded in a frame with a drone pose
+  kTooFewFrames,    // fewer than 2 usable frames (before or after DBSCAN)
+  kNoCluster,       // DBSCAN found no cluster among its drone positions
+  kDegenerate,      // no valid pair: all rays parallel or from the same position
+};
+std::string_view ToString(InventoryStatus status);
+
+struct InventoryEstimate {
+  std::string payload;  // `YS1:I:<item>`
+  std::string item;
+  InventoryStatus status = InventoryStatus::kNoGroundFrames;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // world, valid when kOk
+  int frames_seen = 0;     // frames in which it was decoded
+  int frames_counted = 0;  // ... that also have a drone pose (DESIGN.md §5 "count")
+  int frames_used = 0;     // ... kept by DBSCAN (all counted frames without DBSCAN)
+  int clusters = 0;        // DBSCAN clusters among the counted frames
+  int64_t pairs_used = 0;
+};
+
+struct EstimateTimings {
+  double pose_ms = 0.0;
+  double dbscan_ms = 0.0;
+  double triangulation_ms = 0.0;
+  double total_ms = 0.0;
+};
+
+struct EstimateResult {
+  PnpMethod pnp_used = PnpMethod::kIppe;  // differs from the option when IPPE_SQUARE falls back
+  std::vector<FrameEstimate> frames;      // in input order
+  std::vector<InventoryEstimate> inventory;  // sorted by payload
+  int frames_with_pose = 0;
+  int payloads_outside_schema = 0;  // summed over frames
+  int duplicate_detections = 0;     // an inventory payload decoded twice in one frame
+  EstimateTimings timings;          // not deterministic; written apart
+};
+
+// The back half. Throws InputError only for bad options or a bad camera; hard data (frames
+// without a ground code, payloads outside the schema, degenerate geometry) gives statuses.
+// Every number in the result is finite.
+EstimateResult EstimatePositions(const DetectionsHeader& header, const std::vector<FrameDetections>& frames,
+                                 const EstimatorOptions& options);
+
+}  // namespace yardstick

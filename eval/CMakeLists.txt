@@ -1,0 +1,9 @@
+# Scoring against ground truth, tables, regression checks. Depends on core and the estimator's
+# outputs, never on the renderer's GL backend.
+add_library(yardstick_eval
+  ablation.cc
+  run_truth.cc
+  score.cc
+)
+add_library(yardstick::eval ALIAS yardstick_eval)
+target_link_libraries(yardstick_eval PUBLIC yardstick::core yardstick::estimator Eigen3::Eigen)

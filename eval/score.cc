@@ -1,0 +1,62 @@
+#include "eval/score.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+namespace yardstick {
+
+ErrorStats ComputeErrorStats(std::vector<double> errors) {
+  ErrorStats stats;
+  stats.count = static_cast<int>(errors.size());
+  if (errors.empty()) return stats;
+  std::sort(errors.begin(), errors.end());
+  double sum = 0.0;
+  for (double e : errors) sum += e;
+  stats.mean = sum / errors.size();
+  double squares = 0.0;
+  for (double e : errors) squares += (e - stats.mean) * (e - stats.mean);
+  stats.sd = errors.size() > 1 ? std::sqrt(squares / (errors.size() - 1)) : 0.0;
+  const auto quantile = [&](double q) {
+    const double at = q * (errors.size() - 1);
+    const size_t lo = static_cast<size_t>(std::floor(at));
+    const size_t hi = std::min(lo + 1, errors.size() - 1);
+    return errors[lo] + (errors[hi] - errors[lo]) * (at - lo);
+  };
+  stats.median = quantile(0.5);
+  stats.p90 = quantile(0.9);
+  stats.max = errors.back();
+  return stats;
+}
+
+ScoreReport ScoreEstimate(const std::vector<TruthMarker>& truth, const std::vector<EstimatedPosition>& estimate) {
+  std::map<std::string, const EstimatedPosition*> by_payload;
+  for (const EstimatedPosition& code : estimate) by_payload[code.payload] = &code;
+  ScoreReport report;
+  std::vector<double> errors;
+  std::set<std::string> known;
+  for (const TruthMarker& marker : truth) {
+    known.insert(marker.payload);
+    if (marker.ground) continue;
+    CodeScore score;
+    score.marker_id = marker.id;
+    score.payload = marker.payload;
+    const auto found = by_payload.find(marker.payload);
+    if (found == by_payload.end()) {
+      score.status = "not_seen";
+    } else {
+      score.status = found->second->status;
+      if (found->second->status == "ok") {
+        score.error_m = (found->second->position - marker.T_world_marker.translation()).norm();
+        errors.push_back(*score.error_m);
+      }
+    }
+    report.codes.push_back(score);
+  }
+  for (const EstimatedPosition& code : estimate) report.unknown_payloads += known.count(code.payload) == 0;
+  report.errors = ComputeErrorStats(errors);
+  return report;
+}
+
+}  // namespace yardstick

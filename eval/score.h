@@ -1,0 +1,41 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "estimator/estimate_io.h"
+#include "eval/run_truth.h"
+
+namespace yardstick {
+
+struct CodeScore {
+  std::string marker_id;
+  std::string payload;
+  std::string status;             // estimator status, or "not_seen" when the estimate lacks the code
+  std::optional<double> error_m;  // Euclidean distance to the truth, when located
+};
+
+struct ErrorStats {
+  int count = 0;
+  double mean = 0.0;
+  double sd = 0.0;  // sample standard deviation (n - 1), 0 for n < 2
+  double median = 0.0;
+  double p90 = 0.0;
+  double max = 0.0;
+};
+
+struct ScoreReport {
+  std::vector<CodeScore> codes;  // one per inventory marker of the run, in markers.json order
+  ErrorStats errors;             // over the located codes
+  int unknown_payloads = 0;      // estimated payloads that are no marker of the run
+};
+
+ErrorStats ComputeErrorStats(std::vector<double> errors);
+
+// One sample per inventory code of the run.
+ScoreReport ScoreEstimate(const std::vector<TruthMarker>& truth, const std::vector<EstimatedPosition>& estimate);
+
+}  // namespace yardstick

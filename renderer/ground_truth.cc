@@ -1,0 +1,77 @@
+#include "renderer/ground_truth.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "core/marker_geometry.h"
+
+namespace yardstick {
+namespace {
+
+constexpr double kNearM = 0.01;
+
+std::array<Eigen::Vector3d, 4> ToWorld(const Pose& T_world_marker, const std::array<Eigen::Vector3d, 4>& points) {
+  std::array<Eigen::Vector3d, 4> world;
+  for (size_t i = 0; i < 4; ++i) world[i] = T_world_marker * points[i];
+  return world;
+}
+
+}  // namespace
+
+std::array<Eigen::Vector3d, 4> MarkerQuadInWorld(const MarkerSpec& marker) {
+  return ToWorld(marker.T_world_marker, QuadCornersInMarker(marker.side_m));
+}
+
+std::array<Eigen::Vector3d, 4> MarkerDataZoneInWorld(const MarkerSpec& marker) {
+  return ToWorld(marker.T_world_marker, DataZoneInMarker(marker.side_m));
+}
+
+double PolygonArea(const std::array<Eigen::Vector2d, 4>& p) {
+  double twice = 0.0;
+  for (size_t i = 0; i < 4; ++i) {
+    const Eigen::Vector2d& a = p[i];
+    const Eigen::Vector2d& b = p[(i + 1) % 4];
+    twice += a.x() * b.y() - b.x() * a.y();
+  }
+  return std::abs(twice) / 2.0;
+}
+
+MarkerView ProjectMarker(const MarkerSpec& marker, const Pose& T_world_camera, const CameraModel& camera) {
+  const Pose T_camera_marker = T_world_camera.inverse() * marker.T_world_marker;
+  const std::array<Eigen::Vector3d, 4> quad = QuadCornersInMarker(marker.side_m);
+  const std::array<Eigen::Vector3d, 4> datazone = DataZoneInMarker(marker.side_m);
+  MarkerView view;
+  const Eigen::Vector3d centre_camera = T_camera_marker.translation();
+  view.distance_m = centre_camera.norm();
+  const Eigen::Vector3d normal_camera = T_camera_marker.linear().col(2);
+  const Eigen::Vector3d to_camera = -centre_camera;
+  const double cosine = view.distance_m > 0 ? std::clamp(normal_camera.dot(to_camera) / view.distance_m, -1.0, 1.0) : 1.0;
+  view.viewing_angle_deg = std::acos(cosine) * 180.0 / std::numbers::pi;
+  view.facing = cosine > 0.0;
+  view.in_front = true;
+  for (const Eigen::Vector3d& p : quad) view.in_front = view.in_front && (T_camera_marker * p).z() > kNearM;
+  if (!view.in_front) return view;
+  for (size_t i = 0; i < 4; ++i) {
+    view.quad[i] = camera.Project(T_camera_marker * quad[i]);
+    view.datazone[i] = camera.Project(T_camera_marker * datazone[i]);
+  }
+  view.centre = camera.Project(centre_camera);
+  double min_x = 1e300, max_x = -1e300, min_y = 1e300, max_y = -1e300;
+  view.in_image = true;
+  view.min_side_px = 1e300;
+  for (size_t i = 0; i < 4; ++i) {
+    const Eigen::Vector2d& q = view.quad[i];
+    min_x = std::min(min_x, q.x());
+    max_x = std::max(max_x, q.x());
+    min_y = std::min(min_y, q.y());
+    max_y = std::max(max_y, q.y());
+    view.in_image = view.in_image && q.x() >= -0.5 && q.y() >= -0.5 && q.x() <= camera.width - 0.5 && q.y() <= camera.height - 0.5;
+    view.min_side_px = std::min(view.min_side_px, (view.quad[(i + 1) % 4] - q).norm());
+  }
+  view.touches_image = max_x >= -0.5 && max_y >= -0.5 && min_x <= camera.width - 0.5 && min_y <= camera.height - 0.5;
+  view.area_px = PolygonArea(view.quad);
+  return view;
+}
+
+}  // namespace yardstick

@@ -1,0 +1,92 @@
+#pragma once
+
+// Scene -> frames: per frame i at t = i / fps, the sensor's sub-frame times are rendered along
+// the true motion and averaged (motion blur), then the sensor model turns the ideal image into
+// the camera's; the instance mask (and depth) are rendered at the mid-exposure pose and
+// distorted like the image. Also the whole `render` run into a run folder, and a FrameSource
+// that renders on demand (sweeps never touch the disk).
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "core/frame_source.h"
+#include "core/json_io.h"
+#include "renderer/frame_renderer.h"
+#include "renderer/run_folder_writer.h"
+#include "renderer/scene.h"
+#include "renderer/sensor/sensor_model.h"
+#include "renderer/trajectory.h"
+
+namespace yardstick {
+
+// Makes a backend for one thread (each OSMesa context belongs to one thread).
+using RendererFactory = std::function<std::unique_ptr<FrameRenderer>(const Scene&)>;
+
+struct RenderedFrame {
+  int index = 0;
+  double timestamp_s = 0.0;
+  Pose T_world_camera = Pose::Identity();  // at mid-exposure
+  cv::Mat image;  // 8UC3 BGR as the camera delivers it
+  cv::Mat mask;   // 16UC1, distorted like the image; empty unless asked
+  cv::Mat depth;  // 32FC1, distorted like the image; empty unless asked
+  int renders = 0;  // backend calls spent on this frame
+  double backend_ms = 0.0;  // in FrameRenderer::Render (readback included)
+  double sensor_ms = 0.0;   // averaging, sensor effects, distortion of image and labels
+};
+
+class FramePipeline {
+ public:
+  // The sensor model is seeded with scene.seed.
+  explicit FramePipeline(const Scene& scene);
+  RenderedFrame Render(FrameRenderer& renderer, int index, bool with_mask, bool with_depth) const;
+  const Scene& scene() const { return scene_; }
+  const Trajectory& trajectory() const { return trajectory_; }
+
+ private:
+  Scene scene_;
+  Trajectory trajectory_;
+  SensorModel sensor_;
+};
+
+struct RenderRunOptions {
+  RunFolderOptions folder;
+  int frames = 0;  // 0 = the whole flight; else the first N frames
+  int jobs = 1;    // worker threads, each with its own backend; 0 = all cores
+  bool strict = false;  // a flight that never sees a ground code is bad input (exit 2)
+  bool quiet = false;
+  Json parameters;  // recorded in manifest.json
+};
+
+struct RenderRunSummary {
+  int frames = 0;
+  int frames_with_ground_code = 0;  // a ground code wholly in the image and >= half visible
+  std::vector<std::string> warnings;
+  double seconds = 0.0;
+};
+
+// Renders the run folder. Output depends only on the scene (seeds included) and the options,
+// never on `jobs`. Throws InputError on bad options or, with strict, a flight without a ground
+// code in view; then nothing is left at options.folder.out.
+RenderRunSummary RenderRun(const Scene& scene, const RendererFactory& factory, const RenderRunOptions& options);
+
+// Frames rendered on demand, in order, with one backend.
+class RenderedFrameSource : public FrameSource {
+ public:
+  RenderedFrameSource(const Scene& scene, const RendererFactory& factory, int frames = 0);
+  const CameraModel& camera() const override { return pipeline_.scene().camera; }
+  std::optional<int> frame_count() const override { return frames_; }
+  bool Next(Frame* frame) override;
+  std::string description() const override;
+
+ private:
+  FramePipeline pipeline_;
+  std::unique_ptr<FrameRenderer> renderer_;
+  int frames_;
+  int next_ = 0;
+};
+
+}  // namespace yardstick

@@ -1,0 +1,9 @@
+# Sensor effects and lens distortion applied to ideal renders; no GL.
+add_library(yardstick_sensor
+  ideal_canvas.cc
+  sensor_model.cc
+)
+add_library(yardstick::sensor ALIAS yardstick_sensor)
+target_link_libraries(yardstick_sensor
+  PUBLIC yardstick::core opencv_core
+  PRIVATE opencv_imgproc opencv_imgcodecs)

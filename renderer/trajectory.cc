@@ -1,0 +1,299 @@
+#include "renderer/trajectory.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/Geometry>
+
+#include "core/error.h"
+#include "core/rng.h"
+
+namespace yardstick {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+Pose PoseFromAxes(const Eigen::Vector3d& position, const Eigen::Vector3d& x, const Eigen::Vector3d& y,
+                  const Eigen::Vector3d& z) {
+  Pose pose = Pose::Identity();
+  pose.linear().col(0) = x;
+  pose.linear().col(1) = y;
+  pose.linear().col(2) = z;
+  pose.translation() = position;
+  return pose;
+}
+
+[[noreturn]] void Bad(const std::string& field, double value, const std::string& why) {
+  char text[64];
+  std::snprintf(text, sizeof(text), "%.15g", value);
+  if (std::strtod(text, nullptr) != value) std::snprintf(text, sizeof(text), "%.17g", value);
+  throw InputError("trajectory." + field + " = " + text + ": " + why);
+}
+
+Pose Aim(const AimSpec& aim, const Eigen::Vector3d& position, const Eigen::Vector3d& travel) {
+  if (aim.look_at) return LookAtPose(position, *aim.look_at);
+  double yaw = 0.0;
+  if (aim.yaw_deg) {
+    yaw = *aim.yaw_deg * kDegToRad;
+  } else if (travel.head<2>().norm() > 1e-12) {
+    yaw = std::atan2(travel.y(), travel.x());
+  }
+  return HeadingPitchPose(position, yaw, aim.pitch_deg * kDegToRad);
+}
+
+// Samples a pass given as a function of time at the keyframe rate (end included).
+std::vector<TrajectoryKeyframe> Sample(double duration_s, double rate_hz, const std::function<Pose(double)>& pose_at) {
+  const int intervals = std::max(1, static_cast<int>(std::ceil(duration_s * rate_hz - 1e-9)));
+  std::vector<TrajectoryKeyframe> keyframes;
+  keyframes.reserve(static_cast<size_t>(intervals) + 1);
+  for (int k = 0; k <= intervals; ++k) {
+    const double t = duration_s * k / intervals;
+    keyframes.push_back({t, pose_at(t)});
+  }
+  return keyframes;
+}
+
+double PassDuration(const TrajectorySpec& spec, double length_m) {
+  if (spec.duration_s > 0.0) return spec.duration_s;
+  return length_m / spec.speed_mps;
+}
+
+std::vector<TrajectoryKeyframe> WaypointKeyframes(const TrajectorySpec& spec) {
+  std::vector<TrajectoryKeyframe> keyframes;
+  double t = 0.0;
+  for (size_t i = 0; i < spec.waypoints.size(); ++i) {
+    const WaypointSpec& w = spec.waypoints[i];
+    Eigen::Vector3d travel = Eigen::Vector3d::Zero();
+    if (i > 0) {
+      travel = w.position - spec.waypoints[i - 1].position;
+      t += std::max(travel.norm() / w.speed_mps, 1e-3);
+    } else if (spec.waypoints.size() > 1) {
+      travel = spec.waypoints[1].position - w.position;
+    }
+    const Pose pose = Aim(w.aim, w.position, travel);
+    keyframes.push_back({t, pose});
+    if (w.hover_s > 0.0) {
+      t += w.hover_s;
+      keyframes.push_back({t, pose});
+    }
+  }
+  return keyframes;
+}
+
+std::vector<Eigen::Vector3d> LawnmowerCorners(const TrajectorySpec& spec) {
+  std::vector<Eigen::Vector3d> corners;
+  const double y0 = spec.y_range[0], y1 = spec.y_range[1];
+  const int lanes = std::max(1, static_cast<int>(std::floor((y1 - y0) / spec.lane_spacing_m + 1e-9)) + 1);
+  for (int lane = 0; lane < lanes; ++lane) {
+    const double y = y0 + lane * spec.lane_spacing_m;
+    const bool forward = lane % 2 == 0;
+    corners.emplace_back(forward ? spec.x_range[0] : spec.x_range[1], y, spec.altitude_m);
+    corners.emplace_back(forward ? spec.x_range[1] : spec.x_range[0], y, spec.altitude_m);
+  }
+  return corners;
+}
+
+void AddJitter(const JitterSpec& jitter, uint64_t seed, std::vector<TrajectoryKeyframe>* keyframes) {
+  if (!jitter.enabled()) return;
+  Rng setup = MakeItemRng(seed, "trajectory", 0);
+  double frequency[3], phase[3];
+  for (int a = 0; a < 3; ++a) {
+    frequency[a] = jitter.wobble_hz * setup.Uniform(0.7, 1.3);
+    phase[a] = setup.Uniform(0.0, 2.0 * std::numbers::pi);
+  }
+  // Yaw: a mean-reverting random walk (AR(1)) with stationary SD yaw_noise_deg.
+  constexpr double kKeep = 0.85;
+  double yaw = 0.0;
+  for (size_t k = 0; k < keyframes->size(); ++k) {
+    TrajectoryKeyframe& key = (*keyframes)[k];
+    Rng rng = MakeItemRng(seed, "trajectory", k + 1);
+    const double t = key.time_s;
+    Eigen::Vector3d offset;
+    for (int a = 0; a < 3; ++a) offset[a] = jitter.hover_wobble_m * std::sin(2.0 * std::numbers::pi * frequency[a] * t + phase[a]);
+    const double innovation = rng.Normal(0.0, jitter.yaw_noise_deg * std::sqrt(1.0 - kKeep * kKeep));
+    yaw = k == 0 ? rng.Normal(0.0, jitter.yaw_noise_deg) : kKeep * yaw + innovation;
+    key.T_world_camera.translation() += offset;
+    key.T_world_camera.linear() =
+        Eigen::AngleAxisd(yaw * kDegToRad, Eigen::Vector3d::UnitZ()).toRotationMatrix() * key.T_world_camera.linear();
+  }
+}
+
+}  // namespace
+
+Pose LookAtPose(const Eigen::Vector3d& position, const Eigen::Vector3d& target) {
+  const Eigen::Vector3d forward = target - position;
+  if (forward.norm() < 1e-9) throw std::invalid_argument("LookAtPose: position and target coincide");
+  const Eigen::Vector3d z = forward.normalized();
+  Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ());
+  if (x.norm() < 1e-6) {
+    // Straight up or down: keep the image's up along world +y.
+    x = z.cross(Eigen::Vector3d::UnitY());
+  }
+  x.normalize();
+  const Eigen::Vector3d y = z.cross(x);
+  return PoseFromAxes(position, x, y, z);
+}
+
+Pose HeadingPitchPose(const Eigen::Vector3d& position, double yaw, double pitch) {
+  const Eigen::Vector3d heading(std::cos(yaw), std::sin(yaw), 0.0);
+  const Eigen::Vector3d z = std::cos(pitch) * heading + std::sin(pitch) * Eigen::Vector3d::UnitZ();
+  // Image right stays horizontal: heading x up; image up leans towards the heading when looking down.
+  const Eigen::Vector3d x = heading.cross(Eigen::Vector3d::UnitZ()).normalized();
+  const Eigen::Vector3d y = z.cross(x);
+  return PoseFromAxes(position, x, y, z);
+}
+
+Trajectory::Trajectory(std::vector<TrajectoryKeyframe> keyframes) : keyframes_(std::move(keyframes)) {
+  if (keyframes_.empty()) throw std::invalid_argument("Trajectory: no keyframes");
+  for (size_t i = 1; i < keyframes_.size(); ++i) {
+    if (!(keyframes_[i].time_s > keyframes_[i - 1].time_s)) {
+      throw std::invalid_argument("Trajectory: keyframe times must increase strictly (keyframe " + std::to_string(i) + ")");
+    }
+  }
+}
+
+Eigen::Vector3d Trajectory::Tangent(size_t i) const {
+  const size_t n = keyframes_.size();
+  const size_t a = i == 0 ? 0 : i - 1;
+  const size_t b = i + 1 >= n ? n - 1 : i + 1;
+  if (a == b) return Eigen::Vector3d::Zero();
+  return (keyframes_[b].T_world_camera.translation() - keyframes_[a].T_world_camera.translation()) /
+         (keyframes_[b].time_s - keyframes_[a].time_s);
+}
+
+Pose Trajectory::PoseAt(double t) const {
+  if (t <= keyframes_.front().time_s) return keyframes_.front().T_world_camera;
+  if (t >= keyframes_.back().time_s) return keyframes_.back().T_world_camera;
+  const auto upper = std::upper_bound(keyframes_.begin(), keyframes_.end(), t,
+                                      [](double time, const TrajectoryKeyframe& k) { return time < k.time_s; });
+  const size_t i1 = static_cast<size_t>(upper - keyframes_.begin());
+  const size_t i0 = i1 - 1;
+  const TrajectoryKeyframe& k0 = keyframes_[i0];
+  const TrajectoryKeyframe& k1 = keyframes_[i1];
+  const double h = k1.time_s - k0.time_s;
+  const double u = (t - k0.time_s) / h;
+  const double u2 = u * u, u3 = u2 * u;
+  const Eigen::Vector3d position = (2 * u3 - 3 * u2 + 1) * k0.T_world_camera.translation() +
+                                   (u3 - 2 * u2 + u) * h * Tangent(i0) +
+                                   (-2 * u3 + 3 * u2) * k1.T_world_camera.translation() + (u3 - u2) * h * Tangent(i1);
+  const Eigen::Quaterniond q0(k0.T_world_camera.linear());
+  Eigen::Quaterniond q1(k1.T_world_camera.linear());
+  if (q0.dot(q1) < 0.0) q1.coeffs() *= -1.0;
+  Pose pose = Pose::Identity();
+  pose.linear() = q0.slerp(u, q1).normalized().toRotationMatrix();
+  pose.translation() = position;
+  return pose;
+}
+
+void TrajectorySpec::Check() const {
+  if (!(keyframe_rate_hz > 0.0 && keyframe_rate_hz <= 1000.0)) Bad("keyframe_rate_hz", keyframe_rate_hz, "must lie in (0, 1000]");
+  if (!(jitter.hover_wobble_m >= 0.0)) Bad("jitter.hover_wobble_m", jitter.hover_wobble_m, "must not be negative");
+  if (!(jitter.wobble_hz >= 0.0)) Bad("jitter.wobble_hz", jitter.wobble_hz, "must not be negative");
+  if (!(jitter.yaw_noise_deg >= 0.0)) Bad("jitter.yaw_noise_deg", jitter.yaw_noise_deg, "must not be negative");
+  const bool needs_timing = type == TrajectoryType::kLine || type == TrajectoryType::kOrbit || type == TrajectoryType::kLawnmower;
+  if (needs_timing) {
+    if (speed_mps < 0.0) Bad("speed_mps", speed_mps, "must be positive");
+    if (duration_s < 0.0) Bad("duration_s", duration_s, "must be positive");
+    if (!(speed_mps > 0.0) && !(duration_s > 0.0)) {
+      throw InputError("trajectory: give speed_mps or duration_s (a positive number)");
+    }
+  }
+  switch (type) {
+    case TrajectoryType::kKeyframes:
+      if (keyframes.empty()) throw InputError("trajectory.keyframes: at least one keyframe is needed");
+      for (size_t i = 1; i < keyframes.size(); ++i) {
+        if (!(keyframes[i].time_s > keyframes[i - 1].time_s)) {
+          Bad("keyframes[" + std::to_string(i) + "].t", keyframes[i].time_s, "times must increase strictly");
+        }
+      }
+      break;
+    case TrajectoryType::kWaypoints:
+      if (waypoints.empty()) throw InputError("trajectory.waypoints: at least one waypoint is needed");
+      for (size_t i = 0; i < waypoints.size(); ++i) {
+        if (!(waypoints[i].speed_mps > 0.0)) Bad("waypoints[" + std::to_string(i) + "].speed_mps", waypoints[i].speed_mps, "must be positive");
+        if (!(waypoints[i].hover_s >= 0.0)) Bad("waypoints[" + std::to_string(i) + "].hover_s", waypoints[i].hover_s, "must not be negative");
+        if (waypoints[i].aim.look_at && (*waypoints[i].aim.look_at - waypoints[i].position).norm() < 1e-9) {
+          throw InputError("trajectory.waypoints[" + std::to_string(i) + "].look_at: equals the waypoint's position");
+        }
+      }
+      break;
+    case TrajectoryType::kLine:
+      if ((to - from).norm() < 1e-9 && !(duration_s > 0.0)) throw InputError("trajectory: from and to coincide; give duration_s to hover");
+      break;
+    case TrajectoryType::kOrbit:
+      if (!(radius_m >= 0.0)) Bad("radius_m", radius_m, "must not be negative");
+      if (sweep_deg == 0.0 && !(duration_s > 0.0)) Bad("sweep_deg", sweep_deg, "must not be 0 unless duration_s is given");
+      if (radius_m == 0.0 && !(duration_s > 0.0)) Bad("radius_m", radius_m, "must be positive unless duration_s is given");
+      break;
+    case TrajectoryType::kLawnmower:
+      if (!(x_range[1] > x_range[0])) Bad("x_range[1]", x_range[1], "must exceed x_range[0]");
+      if (!(y_range[1] >= y_range[0])) Bad("y_range[1]", y_range[1], "must not be below y_range[0]");
+      if (!(lane_spacing_m > 0.0)) Bad("lane_spacing_m", lane_spacing_m, "must be positive");
+      break;
+  }
+}
+
+std::vector<TrajectoryKeyframe> BuildTrajectoryKeyframes(const TrajectorySpec& spec, uint64_t seed) {
+  spec.Check();
+  std::vector<TrajectoryKeyframe> keyframes;
+  switch (spec.type) {
+    case TrajectoryType::kKeyframes:
+      keyframes = spec.keyframes;
+      break;
+    case TrajectoryType::kWaypoints: {
+      keyframes = WaypointKeyframes(spec);
+      if (spec.jitter.enabled() && keyframes.size() > 1) {
+        const Trajectory base(keyframes);
+        keyframes = Sample(base.end_time(), spec.keyframe_rate_hz, [&](double t) { return base.PoseAt(t); });
+      }
+      break;
+    }
+    case TrajectoryType::kLine: {
+      const Eigen::Vector3d travel = spec.to - spec.from;
+      const double duration = PassDuration(spec, travel.norm());
+      keyframes = Sample(duration, spec.keyframe_rate_hz, [&](double t) {
+        return Aim(spec.aim, spec.from + travel * (t / duration), travel);
+      });
+      break;
+    }
+    case TrajectoryType::kOrbit: {
+      const double sweep = spec.sweep_deg * kDegToRad;
+      const double duration = PassDuration(spec, std::abs(sweep) * spec.radius_m);
+      keyframes = Sample(duration, spec.keyframe_rate_hz, [&](double t) {
+        const double angle = spec.start_deg * kDegToRad + sweep * (t / duration);
+        const Eigen::Vector2d radial(std::cos(angle), std::sin(angle));
+        const Eigen::Vector2d xy = spec.centre + spec.radius_m * radial;
+        const Eigen::Vector3d position(xy.x(), xy.y(), spec.altitude_m);
+        if (spec.aim.look_at) return LookAtPose(position, *spec.aim.look_at);
+        const Eigen::Vector2d target = spec.centre - spec.look_across_m * radial;
+        return LookAtPose(position, Eigen::Vector3d(target.x(), target.y(), spec.look_at_height_m));
+      });
+      break;
+    }
+    case TrajectoryType::kLawnmower: {
+      const std::vector<Eigen::Vector3d> corners = LawnmowerCorners(spec);
+      std::vector<double> arc(corners.size(), 0.0);
+      for (size_t i = 1; i < corners.size(); ++i) arc[i] = arc[i - 1] + (corners[i] - corners[i - 1]).norm();
+      const double duration = PassDuration(spec, arc.back());
+      keyframes = Sample(duration, spec.keyframe_rate_hz, [&](double t) {
+        const double s = arc.back() * (t / duration);
+        size_t i = 1;
+        while (i + 1 < corners.size() && arc[i] < s) ++i;
+        const double leg = std::max(arc[i] - arc[i - 1], 1e-12);
+        const double u = std::clamp((s - arc[i - 1]) / leg, 0.0, 1.0);
+        const Eigen::Vector3d travel = corners[i] - corners[i - 1];
+        return Aim(spec.aim, corners[i - 1] + u * travel, travel);
+      });
+      break;
+    }
+  }
+  AddJitter(spec.jitter, seed, &keyframes);
+  return keyframes;
+}
+
+}  // namespace yardstick

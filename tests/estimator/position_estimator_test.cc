@@ -1,0 +1,225 @@
+#include "estimator/position_estimator.h"
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "estimator/estimate_io.h"
+#include "synthetic_detections.h"
+
+namespace yardstick {
+namespace {
+
+// paper_yard-like: the drone orbits over a 90 degree arc (r 0.8 m, altitude 1.3 m) looking
+// across the ground code at inventory codes 2-2.5 m away on the far side.
+testing::SyntheticScene YardScene(int frames) {
+  testing::SyntheticScene scene;
+  scene.T_world_camera = testing::OrbitPoses(frames, 0.8, 1.3, -45.0, 90.0, 1.6);
+  scene.inventory = {{"YS1:I:A", Eigen::Vector3d(-2.2, 0.0, 0.8)},
+                     {"YS1:I:B", Eigen::Vector3d(-2.0, 0.6, 0.4)},
+                     {"YS1:I:C", Eigen::Vector3d(-2.3, -0.5, 1.2)}};
+  return scene;
+}
+
+EstimatorOptions Variant(bool dbscan, bool correction, KeypointSet keypoints = KeypointSet::kQuad,
+                         PnpMethod pnp = PnpMethod::kIppe) {
+  EstimatorOptions o;
+  o.use_dbscan = dbscan;
+  o.use_correction = correction;
+  o.keypoints = keypoints;
+  o.pnp = pnp;
+  return o;
+}
+
+const InventoryEstimate& Find(const EstimateResult& r, const std::string& payload) {
+  for (const InventoryEstimate& e : r.inventory) {
+    if (e.payload == payload) return e;
+  }
+  throw std::runtime_error("no " + payload);
+}
+
+TEST(PositionEstimatorTest, VariantNames) {
+  EXPECT_EQ(VariantName(Variant(false, false)), "base");
+  EXPECT_EQ(VariantName(Variant(true, true)), "proposed");
+  EXPECT_EQ(VariantName(Variant(false, true)), "without_dbscan");
+  EXPECT_EQ(VariantName(Variant(true, false)), "without_correction");
+}
+
+// The geometry check: exact detections, every variant and keypoint set, errors < 1 cm (in fact
+// at rounding level), with and without lens distortion.
+TEST(PositionEstimatorTest, ExactDetectionsGiveExactPositions) {
+  for (bool distorted : {false, true}) {
+    testing::SyntheticScene scene = YardScene(60);
+    if (distorted) scene.camera.distortion = {-0.05, 0.01, 0, 0, 0};
+    const auto frames = testing::SyntheticDetections(scene);
+    const DetectionsHeader header = testing::SyntheticHeader(scene);
+    for (KeypointSet keypoints : {KeypointSet::kQuad, KeypointSet::kDataZone}) {
+      for (int v = 0; v < 4; ++v) {
+        const EstimateResult r = EstimatePositions(header, frames, Variant(v & 1, v & 2, keypoints));
+        EXPECT_EQ(r.frames_with_pose, 60);
+        ASSERT_EQ(r.inventory.size(), 3u);
+        for (const testing::SyntheticInventory& truth : scene.inventory) {
+          const InventoryEstimate& e = Find(r, truth.payload);
+          ASSERT_EQ(e.status, InventoryStatus::kOk) << truth.payload;
+          EXPECT_EQ(e.frames_counted, 60);
+          EXPECT_EQ(e.frames_used, 60);
+          EXPECT_EQ(e.pairs_used, 60 * 59 / 2);
+          EXPECT_LT((e.position - truth.position).norm(), 1e-6) << truth.payload << " " << VariantName(Variant(v & 1, v & 2));
+        }
+      }
+    }
+  }
+}
+
+TEST(PositionEstimatorTest, NoisyDetectionsStayWithinCentimetres) {
+  testing::SyntheticScene scene = YardScene(120);
+  scene.pixel_noise = 0.3;
+  const auto frames = testing::SyntheticDetections(scene);
+  const EstimateResult r = EstimatePositions(testing::SyntheticHeader(scene), frames, Variant(true, true));
+  for (const testing::SyntheticInventory& truth : scene.inventory) {
+    const InventoryEstimate& e = Find(r, truth.payload);
+    ASSERT_EQ(e.status, InventoryStatus::kOk);
+    EXPECT_LT((e.position - truth.position).norm(), 0.05) << truth.payload;
+  }
+}
+
+TEST(PositionEstimatorTest, DbscanKeepsTheLargestClusterOfDronePositions) {
+  // 30 frames from one stretch of the orbit, and 5 frames from far away (10 cm apart on
+  // another arc): DBSCAN (0.2 m, 3) makes two clusters and keeps the 30.
+  testing::SyntheticScene scene = YardScene(0);
+  scene.inventory.resize(1);
+  scene.T_world_camera = testing::OrbitPoses(30, 0.8, 1.3, -20.0, 20.0, 1.6);
+  for (const Pose& pose : testing::OrbitPoses(5, 0.8, 1.3, 20.0, 30.0, 1.6)) scene.T_world_camera.push_back(pose);
+  const auto frames = testing::SyntheticDetections(scene);
+  const EstimateResult r = EstimatePositions(testing::SyntheticHeader(scene), frames, Variant(true, true));
+  const InventoryEstimate& e = r.inventory.at(0);
+  ASSERT_EQ(e.status, InventoryStatus::kOk);
+  EXPECT_EQ(e.frames_counted, 35);
+  EXPECT_EQ(e.clusters, 2);
+  EXPECT_EQ(e.frames_used, 30);
+  EXPECT_EQ(e.pairs_used, 30 * 29 / 2);
+  for (int f = 0; f < 35; ++f) {
+    ASSERT_EQ(r.frames[f].codes.size(), 1u);
+    EXPECT_EQ(r.frames[f].codes[0].label, f < 30 ? 0 : 1);
+    EXPECT_EQ(r.frames[f].codes[0].kept, f < 30);
+  }
+  // Without DBSCAN every frame counts, and no label is given.
+  const EstimateResult all = EstimatePositions(testing::SyntheticHeader(scene), frames, Variant(false, true));
+  EXPECT_EQ(all.inventory.at(0).frames_used, 35);
+  EXPECT_EQ(all.frames[0].codes[0].label, FrameCodeEstimate::kNoLabel);
+}
+
+TEST(PositionEstimatorTest, NoGroundCodeAnywhere) {
+  testing::SyntheticScene scene = YardScene(20);
+  scene.include_ground = false;
+  const auto frames = testing::SyntheticDetections(scene);
+  const EstimateResult r = EstimatePositions(testing::SyntheticHeader(scene), frames, Variant(true, true));
+  EXPECT_EQ(r.frames_with_pose, 0);
+  for (const FrameEstimate& f : r.frames) EXPECT_EQ(f.pose.status, FramePoseStatus::kNoGroundCode);
+  for (const InventoryEstimate& e : r.inventory) {
+    EXPECT_EQ(e.status, InventoryStatus::kNoGroundFrames);
+    EXPECT_EQ(e.frames_seen, 20);
+    EXPECT_EQ(e.frames_counted, 0);
+  }
+  EXPECT_NO_THROW(EstimateToJson(testing::SyntheticHeader(scene), Variant(true, true), r));
+}
+
+TEST(PositionEstimatorTest, OneFrameIsTooFew) {
+  testing::SyntheticScene scene = YardScene(1);
+  const auto frames = testing::SyntheticDetections(scene);
+  for (bool dbscan : {false, true}) {
+    const EstimateResult r = EstimatePositions(testing::SyntheticHeader(scene), frames, Variant(dbscan, true));
+    for (const InventoryEstimate& e : r.inventory) EXPECT_EQ(e.status, InventoryStatus::kTooFewFrames);
+  }
+}
+
+TEST(PositionEstimatorTest, EmptyInput) {
+  const EstimateResult r = EstimatePositions(DetectionsHeader{}, {}, Variant(true, true));
+  EXPECT_TRUE(r.frames.empty());
+  EXPECT_TRUE(r.inventory.empty());
+}
+
+TEST(PositionEstimatorTest, SpreadOutFramesFormNoCluster) {
+  // 6 frames 0.5 m apart on a wide arc: no drone position has 3 neighbours within 0.2 m.
+  testing::SyntheticScene scene = YardScene(0);
+  scene.inventory.resize(1);
+  scene.T_world_camera = testing::OrbitPoses(6, 0.8, 1.3, -75.0, 150.0, 1.6);
+  const auto frames = testing::SyntheticDetections(scene);
+  const EstimateResult r = EstimatePositions(testing::SyntheticHeader(scene), frames, Variant(true, true));
+  const InventoryEstimate& e = r.inventory.at(0);
+  EXPECT_EQ(e.frames_counted, 6);
+  EXPECT_EQ(e.status, InventoryStatus::kNoCluster);
+  EXPECT_EQ(e.frames_used, 0);
+  // Without DBSCAN the same frames triangulate fine.
+  EXPECT_EQ(EstimatePositions(testing::SyntheticHeader(scene), frames, Variant(false, true)).inventory.at(0).status,
+            InventoryStatus::kOk);
+}
+
+TEST(PositionEstimatorTest, ParallelRaysAreDegenerate) {
+  // The drone moves straight towards the inventory code: every ray has the same direction.
+  testing::SyntheticScene scene;
+  const Eigen::Vector3d target(-2.2, 0.0, 0.8);
+  scene.inventory = {{"YS1:I:A", target}};
+  const Eigen::Vector3d start(0.8, 0.05, 1.3);
+  for (int i = 0; i < 10; ++i) {
+    const Eigen::Vector3d eye = start + 0.02 * i * (target - start).normalized();
+    scene.T_world_camera.push_back(testing::LookAt(eye, Eigen::Vector3d(-0.8, 0.0, 0.0)));
+  }
+  const auto frames = testing::SyntheticDetections(scene);
+  const EstimateResult r = EstimatePositions(testing::SyntheticHeader(scene), frames, Variant(false, false));
+  ASSERT_EQ(r.frames_with_pose, 10);
+  const InventoryEstimate& e = r.inventory.at(0);
+  EXPECT_EQ(e.status, InventoryStatus::kDegenerate);
+  EXPECT_EQ(e.pairs_used, 0);
+  EXPECT_NO_THROW(EstimateToJson(testing::SyntheticHeader(scene), Variant(false, false), r));
+}
+
+TEST(PositionEstimatorTest, SamePositionIsDegenerate) {
+  testing::SyntheticScene scene = YardScene(0);
+  scene.inventory.resize(1);
+  scene.T_world_camera.assign(5, testing::LookAt({0.8, 0.0, 1.3}, {-1.6, 0.0, 0.0}));
+  const auto frames = testing::SyntheticDetections(scene);
+  const EstimateResult r = EstimatePositions(testing::SyntheticHeader(scene), frames, Variant(true, true));
+  EXPECT_EQ(r.inventory.at(0).status, InventoryStatus::kDegenerate);
+}
+
+TEST(PositionEstimatorTest, PayloadsOutsideTheSchemaAreCounted) {
+  testing::SyntheticScene scene = YardScene(10);
+  scene.extra_payloads = {"hello", "YS1:X:1", "YS1:I:a"};  // lower case is outside the alphabet
+  const auto frames = testing::SyntheticDetections(scene);
+  const EstimateResult r = EstimatePositions(testing::SyntheticHeader(scene), frames, Variant(true, true));
+  EXPECT_EQ(r.payloads_outside_schema, 30);
+  EXPECT_EQ(r.frames[0].outside_schema, 3);
+  EXPECT_EQ(r.inventory.size(), 3u);
+}
+
+TEST(PositionEstimatorTest, EveryPnpMethodRuns) {
+  testing::SyntheticScene scene = YardScene(30);
+  const auto frames = testing::SyntheticDetections(scene);
+  for (PnpMethod pnp : {PnpMethod::kEpnp, PnpMethod::kIppe, PnpMethod::kIppeSquare, PnpMethod::kSqpnp,
+                        PnpMethod::kIterative}) {
+    for (KeypointSet keypoints : {KeypointSet::kQuad, KeypointSet::kDataZone}) {
+      const EstimatorOptions options = Variant(true, true, keypoints, pnp);
+      const EstimateResult r = EstimatePositions(testing::SyntheticHeader(scene), frames, options);
+      EXPECT_EQ(r.pnp_used, EffectivePnpMethod(pnp, keypoints));
+      EXPECT_NO_THROW(EstimateToJson(testing::SyntheticHeader(scene), options, r));  // finite throughout
+      if (pnp != PnpMethod::kEpnp) {
+        for (const InventoryEstimate& e : r.inventory) EXPECT_EQ(e.status, InventoryStatus::kOk);
+      }
+    }
+  }
+}
+
+TEST(PositionEstimatorTest, BadOptionsAreInputErrors) {
+  EstimatorOptions o;
+  o.dbscan_eps = -1;
+  EXPECT_THROW(EstimatePositions(DetectionsHeader{}, {}, o), InputError);
+  o = EstimatorOptions{};
+  o.dbscan_min_pts = 0;
+  EXPECT_THROW(o.Check(), InputError);
+  DetectionsHeader bad;
+  bad.camera.fx = -1;
+  EXPECT_THROW(EstimatePositions(bad, {}, EstimatorOptions{}), InputError);
+}
+
+}  // namespace
+}  // namespace yardstick

@@ -1,0 +1,61 @@
+#include "eval/score.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace yardstick {
+namespace {
+
+TruthMarker Marker(const std::string& id, bool ground, const std::string& payload, const Eigen::Vector3d& position) {
+  TruthMarker m;
+  m.id = id;
+  m.ground = ground;
+  m.payload = payload;
+  m.side_m = 0.2;
+  m.T_world_marker.translation() = position;
+  return m;
+}
+
+TEST(ScoreTest, OneSamplePerInventoryCode) {
+  const std::vector<TruthMarker> truth = {Marker("G0", true, "YS1:G:0:+0:+0:+0:0:200", {0, 0, 0}),
+                                          Marker("I0", false, "YS1:I:A", {1, 2, 0.5}),
+                                          Marker("I1", false, "YS1:I:B", {3, 0, 1}),
+                                          Marker("I2", false, "YS1:I:C", {0, 4, 1})};
+  const auto at = [](const char* payload, const char* status, Eigen::Vector3d p) {
+    EstimatedPosition e;
+    e.payload = payload;
+    e.status = status;
+    e.position = p;
+    return e;
+  };
+  const std::vector<EstimatedPosition> estimate = {at("YS1:I:A", "ok", {1, 2, 0.8}), at("YS1:I:B", "ok", {3, 0.4, 1}),
+                                                   at("YS1:I:C", "no_cluster", {9, 9, 9}), at("YS1:I:Z", "ok", {0, 0, 0})};
+  const ScoreReport report = ScoreEstimate(truth, estimate);
+  ASSERT_EQ(report.codes.size(), 3u);
+  EXPECT_NEAR(*report.codes[0].error_m, 0.3, 1e-12);
+  EXPECT_NEAR(*report.codes[1].error_m, 0.4, 1e-12);
+  EXPECT_FALSE(report.codes[2].error_m.has_value());
+  EXPECT_EQ(report.codes[2].status, "no_cluster");
+  EXPECT_EQ(report.unknown_payloads, 1);
+  EXPECT_EQ(report.errors.count, 2);
+  EXPECT_NEAR(report.errors.mean, 0.35, 1e-12);
+  EXPECT_NEAR(report.errors.sd, std::sqrt(0.005), 1e-12);
+}
+
+TEST(ScoreTest, CodesMissingFromTheEstimateAreNotSeen) {
+  const ScoreReport report = ScoreEstimate({Marker("I0", false, "YS1:I:A", {1, 0, 0})}, {});
+  ASSERT_EQ(report.codes.size(), 1u);
+  EXPECT_EQ(report.codes[0].status, "not_seen");
+  EXPECT_EQ(report.errors.count, 0);
+}
+
+TEST(ScoreTest, Quantiles) {
+  const ErrorStats stats = ComputeErrorStats({4, 1, 3, 2, 5});
+  EXPECT_DOUBLE_EQ(stats.median, 3);
+  EXPECT_DOUBLE_EQ(stats.max, 5);
+  EXPECT_NEAR(stats.p90, 4.6, 1e-12);
+}
+
+}  // namespace
+}  // namespace yardstick

@@ -1,0 +1,20 @@
+# Scene model, trajectories, layout and ground-truth geometry: no GL needed.
+yardstick_add_test(renderer_scene_test
+  SOURCES scene_yaml_test.cc trajectory_test.cc ground_truth_test.cc scene_layout_test.cc paper_yard_test.cc
+  LIBS yardstick::renderer yardstick::core opencv_core opencv_calib3d)
+
+# The render pipeline and run folder with a GL-free test double of the backend (needs the
+# sensor model).
+if(TARGET yardstick::render_pipeline)
+  yardstick_add_test(renderer_run_folder_test
+    SOURCES run_folder_test.cc
+    LIBS yardstick::render_pipeline yardstick::renderer yardstick::core opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d)
+endif()
+
+# The `yardstick render` command end to end, with the OSMesa backend.
+if(TARGET yardstick::renderer_gl AND TARGET yardstick::render_pipeline)
+  yardstick_add_test(renderer_cli_test
+    SOURCES render_cli_test.cc
+    LIBS yardstick::renderer yardstick::core opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d)
+  add_dependencies(renderer_cli_test yardstick)
+endif()

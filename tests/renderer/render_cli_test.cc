@@ -1,0 +1,158 @@
+// `yardstick render` end to end with the OSMesa backend, on the small test scene.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <map>
+#include <set>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "core/camera.h"
+#include "core/json_io.h"
+#include "core/qr_decode.h"
+#include "core/pose.h"
+
+namespace fs = std::filesystem;
+
+namespace yardstick {
+namespace {
+
+int RunCli(const std::string& args, std::string* output = nullptr) {
+  const fs::path log = fs::temp_directory_path() / ("yardstick_cli_" + std::to_string(::getpid()) + ".log");
+  const std::string command = std::string(YARDSTICK_BINARY) + " " + args + " > " + log.string() + " 2>&1";
+  const int status = std::system(command.c_str());
+  if (output) {
+    std::ifstream in(log);
+    std::stringstream s;
+    s << in.rdbuf();
+    *output = s.str();
+  }
+  fs::remove(log);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+class RenderCliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("yardstick_render_cli_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+const std::string kScene = std::string(YARDSTICK_SOURCE_DIR) + "/scenes/test_small.yaml";
+
+TEST_F(RenderCliTest, RendersTheSmallSceneTwiceIdentically) {
+  std::string output;
+  ASSERT_EQ(RunCli("render --scene " + kScene + " --out " + (dir_ / "a").string() + " --seed 3 --quiet --depth", &output), 0) << output;
+  ASSERT_EQ(RunCli("render --scene " + kScene + " --out " + (dir_ / "b").string() + " --seed 3 --quiet --depth --jobs 2", &output), 0) << output;
+  EXPECT_EQ(ReadTumFile(dir_ / "a" / "groundtruth.txt").size(), 12u);
+  for (const char* file : {"frames/000005.png", "masks/000005.png", "depth/000005.exr", "frames.jsonl", "markers.json", "scene.yaml", "video.mp4"}) {
+    std::ifstream a(dir_ / "a" / file, std::ios::binary), b(dir_ / "b" / file, std::ios::binary);
+    std::stringstream sa, sb;
+    sa << a.rdbuf();
+    sb << b.rdbuf();
+    EXPECT_FALSE(sa.str().empty()) << file;
+    EXPECT_EQ(sa.str(), sb.str()) << file;
+  }
+  const Json manifest = ReadJsonFile(dir_ / "a" / "manifest.json");
+  EXPECT_EQ(manifest["status"], "ok");
+}
+
+TEST_F(RenderCliTest, BadSceneExitsTwoAndWritesNothing) {
+  std::ofstream(dir_ / "bad.yaml") << "name: bad\ncamera: {width: -5}\ntrajectory: {type: line}\n";
+  std::string output;
+  EXPECT_EQ(RunCli("render --scene " + (dir_ / "bad.yaml").string() + " --out " + (dir_ / "out").string(), &output), 2);
+  EXPECT_NE(output.find("bad.yaml:2:"), std::string::npos) << output;
+  EXPECT_NE(output.find("camera.width"), std::string::npos) << output;
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+  EXPECT_EQ(RunCli("render --scene " + (dir_ / "missing.yaml").string() + " --out " + (dir_ / "out").string()), 2);
+  EXPECT_EQ(RunCli("render --scene " + kScene + " --out " + (dir_ / "out").string() + " --format gif"), 2);
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+// The paper's yard, a few frames: ZXing decodes the ground code wherever it spans >= 60 px.
+TEST_F(RenderCliTest, GroundCodeDecodesInThePaperYard) {
+  const fs::path out = dir_ / "yard";
+  std::string output;
+  ASSERT_EQ(RunCli("render --scene " + std::string(YARDSTICK_SOURCE_DIR) + "/scenes/paper_yard.yaml --out " + out.string() +
+                       " --frames 4 --seed 3 --quiet --no-video",
+                   &output),
+            0)
+      << output;
+  std::ifstream lines(out / "frames.jsonl");
+  std::string line;
+  int ground_eligible = 0, ground_decoded = 0, inventory_eligible = 0, inventory_decoded = 0;
+  const Json markers = ReadJsonFile(out / "markers.json");
+  std::map<std::string, std::string> payload_of;
+  for (const Json& m : markers["markers"]) payload_of[m["id"].get<std::string>()] = m["payload"].get<std::string>();
+  const CameraModel camera = ReadCameraYaml(out / "camera.yaml");
+  const std::vector<TumPose> poses = ReadTumFile(out / "groundtruth.txt");
+  ASSERT_EQ(poses.size(), 4u);
+  std::map<std::string, Json> marker_of;
+  for (const Json& m : markers["markers"]) marker_of[m["id"].get<std::string>()] = m;
+  double worst_px = 0.0;
+  while (std::getline(lines, line)) {
+    const Json record = Json::parse(line);
+    // frames.jsonl = projection of markers.json by groundtruth.txt and camera.yaml.
+    const Pose T_camera_world = poses[record["frame"].get<size_t>()].T_world_camera.inverse();
+    for (const Json& seen : record["markers"]) {
+      const Json& marker = marker_of.at(seen["id"].get<std::string>());
+      for (const char* key : {"quad", "datazone"}) {
+        for (int k = 0; k < 4; ++k) {
+          const Eigen::Vector3d world(marker[key][k][0].get<double>(), marker[key][k][1].get<double>(), marker[key][k][2].get<double>());
+          const Eigen::Vector2d pixel = camera.Project(T_camera_world * world);
+          worst_px = std::max(worst_px, (pixel - Eigen::Vector2d(seen[key][k][0].get<double>(), seen[key][k][1].get<double>())).norm());
+        }
+      }
+    }
+    char name[32];
+    std::snprintf(name, sizeof(name), "%06d.png", record["frame"].get<int>());
+    const cv::Mat image = cv::imread((out / "frames" / name).string(), cv::IMREAD_COLOR);
+    ASSERT_FALSE(image.empty());
+    for (const Json& seen : record["markers"]) {
+      if (!seen["in_image"].get<bool>() || seen["side_px"].get<double>() < 60.0 || seen["visible_fraction"].get<double>() < 0.99) continue;
+      // Decode a crop around the ground-truth quad with room for the quiet zone, as the
+      // estimator does after segmentation (ZXing finds few of many codes in a whole frame).
+      double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
+      for (const Json& p : seen["quad"]) {
+        x0 = std::min(x0, p[0].get<double>());
+        x1 = std::max(x1, p[0].get<double>());
+        y0 = std::min(y0, p[1].get<double>());
+        y1 = std::max(y1, p[1].get<double>());
+      }
+      const double margin = 0.3 * std::max(x1 - x0, y1 - y0);
+      const cv::Rect box = cv::Rect(cv::Point(static_cast<int>(x0 - margin), static_cast<int>(y0 - margin)),
+                                    cv::Point(static_cast<int>(x1 + margin) + 1, static_cast<int>(y1 + margin) + 1)) &
+                           cv::Rect(0, 0, image.cols, image.rows);
+      bool ok = false;
+      for (const DecodedQr& qr : DecodeQrCodes(image(box).clone())) ok = ok || qr.text == payload_of[seen["id"].get<std::string>()];
+      if (seen["kind"] == "ground") {
+        ++ground_eligible;
+        ground_decoded += ok ? 1 : 0;
+      } else {
+        ++inventory_eligible;
+        inventory_decoded += ok ? 1 : 0;
+      }
+    }
+  }
+  std::printf("paper_yard, 4 frames: ground code decoded in %d of %d frames where it spans >= 60 px (%.0f%%); "
+              "inventory codes %d of %d (%.0f%%)\n",
+              ground_decoded, ground_eligible, 100.0 * ground_decoded / std::max(1, ground_eligible), inventory_decoded,
+              inventory_eligible, 100.0 * inventory_decoded / std::max(1, inventory_eligible));
+  EXPECT_LT(worst_px, 1e-6);
+  ASSERT_GT(ground_eligible, 0);
+  EXPECT_GE(ground_decoded * 2, ground_eligible + 1) << "most frames";
+  EXPECT_GT(inventory_eligible, 10);
+  EXPECT_GE(inventory_decoded * 2, inventory_eligible + 1) << "most inventory codes of >= 60 px decode too";
+}
+
+}  // namespace
+}  // namespace yardstick

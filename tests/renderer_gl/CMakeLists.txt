@@ -1,0 +1,8 @@
+yardstick_add_test(renderer_gl_test
+  SOURCES mesh_loader_test.cc render_ground_truth_test.cc gl_projection_test.cc test_scene.cc
+  LIBS yardstick::renderer_gl yardstick::sensor yardstick::core opencv_core opencv_imgproc)
+target_compile_definitions(renderer_gl_test PRIVATE YARDSTICK_ASSETS_DIR="${PROJECT_SOURCE_DIR}/scenes/assets")
+
+yardstick_add_test(sensor_test
+  SOURCES sensor_model_test.cc
+  LIBS yardstick::sensor yardstick::core opencv_core opencv_imgproc)
