@@ -1,4 +1,5 @@
 add_executable(yardstick
+  check_command.cc
   estimate_command.cc
   eval_command.cc
   generate_command.cc

@@ -15,6 +15,7 @@ using CommandAction = std::function<int()>;
 void RegisterGenerateCommand(CLI::App& app, CommandAction& action);
 void RegisterEstimateCommand(CLI::App& app, CommandAction& action);
 void RegisterEvalCommand(CLI::App& app, CommandAction& action);
+void RegisterCheckCommand(CLI::App& app, CommandAction& action);
 #if YARDSTICK_HAVE_RENDER
 void RegisterRenderCommand(CLI::App& app, CommandAction& action);
 #endif

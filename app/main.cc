@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
 #endif
   RegisterEstimateCommand(app, action);
   RegisterEvalCommand(app, action);
+  RegisterCheckCommand(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

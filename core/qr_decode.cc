@@ -56,6 +56,14 @@ double TimingScore(const cv::Mat& gray, const cv::Matx33d& sheet_to_image, int n
 
 }  // namespace
 
+double QrTimingScore(const cv::Mat& gray, const Eigen::Matrix3d& image_from_sheet, int modules) {
+  cv::Matx33d h;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) h(r, c) = image_from_sheet(r, c);
+  }
+  return TimingScore(gray, h, modules);
+}
+
 int CountQrModules(const cv::Mat& gray, const std::array<Eigen::Vector2d, 4>& corners) {
   std::vector<cv::Point2f> image_pts;
   for (const auto& c : corners) image_pts.emplace_back(static_cast<float>(c.x()), static_cast<float>(c.y()));

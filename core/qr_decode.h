@@ -41,4 +41,9 @@ std::vector<DecodedQr> DecodeQrCodes(const cv::Mat& image, const QrDecodeOptions
 // (top-left, top-right, bottom-right, bottom-left). Returns 0 if no size from 21 to 57 fits.
 int CountQrModules(const cv::Mat& gray, const std::array<Eigen::Vector2d, 4>& corners);
 
+// How strongly the two timing patterns of an n-module symbol support the sheet-to-image
+// homography (sheet: modules from the symbol's top-left corner), as a z-score against chance:
+// about 0 for a wrong grid, 4 or more for a true 29-module one. 8-bit grey image.
+double QrTimingScore(const cv::Mat& gray, const Eigen::Matrix3d& image_from_sheet, int modules);
+
 }  // namespace yardstick

@@ -27,7 +27,7 @@ cv::Mat ClassicalSegmenter::Segment(const Frame& frame) const {
                         options_.offset);
   const std::vector<FinderPattern> finders = FindFinderPatterns(dark);
   cv::Mat mask(gray.size(), CV_8UC1, cv::Scalar(0));
-  for (const auto& symbol : AssembleSymbols(finders)) {
+  for (const auto& symbol : AssembleSymbols(finders, gray)) {
     std::vector<cv::Point> polygon;
     constexpr int kShift = 4;  // sub-pixel vertices: 1/16 px
     for (const auto& p : symbol) polygon.emplace_back(cvRound(p.x * (1 << kShift)), cvRound(p.y * (1 << kShift)));

@@ -6,10 +6,14 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/qr_decode.h"
 #include "core/qr_symbol.h"
 
 namespace yardstick {
 namespace {
+
+// 26 timing modules: a true symbol under blur scores about 4-5, a wrong grid about 0.
+constexpr double kMinTimingScore = 2.5;
 
 double Cross(const cv::Point2d& a, const cv::Point2d& b) { return a.x * b.y - a.y * b.x; }
 
@@ -66,7 +70,7 @@ std::vector<FinderPattern> FindFinderPatterns(const cv::Mat& dark) {
   return finders;
 }
 
-std::vector<std::array<cv::Point2d, 4>> AssembleSymbols(const std::vector<FinderPattern>& finders) {
+std::vector<std::array<cv::Point2d, 4>> AssembleSymbols(const std::vector<FinderPattern>& finders, const cv::Mat& gray) {
   std::vector<std::array<cv::Point2d, 4>> symbols;
   const size_t n = finders.size();
   std::vector<bool> used(n, false);
@@ -131,6 +135,11 @@ std::vector<std::array<cv::Point2d, 4>> AssembleSymbols(const std::vector<Finder
     }
     const cv::Mat h = cv::findHomography(sheet_pts, image_pts, 0);
     if (h.empty()) continue;
+    Eigen::Matrix3d image_from_sheet;
+    for (int r = 0; r < 3; ++r) {
+      for (int k = 0; k < 3; ++k) image_from_sheet(r, k) = h.at<double>(r, k);
+    }
+    if (QrTimingScore(gray, image_from_sheet, kQrModules) < kMinTimingScore) continue;
     std::vector<cv::Point2f> sheet_corners = {{0.f, 0.f}, {float(n_mod), 0.f}, {float(n_mod), float(n_mod)}, {0.f, float(n_mod)}};
     std::vector<cv::Point2f> image_corners;
     cv::perspectiveTransform(sheet_corners, image_corners, h);

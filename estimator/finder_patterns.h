@@ -20,7 +20,10 @@ std::vector<FinderPattern> FindFinderPatterns(const cv::Mat& dark);
 
 // Symbols assembled from finder triples (top-left, top-right, bottom-left in the symbol's own
 // orientation) as 29-module quads: a homography is fitted to the 12 finder corners, so the
-// bottom-right corner, which has no finder, follows the perspective. Corners TL, TR, BR, BL.
-std::vector<std::array<cv::Point2d, 4>> AssembleSymbols(const std::vector<FinderPattern>& finders);
+// bottom-right corner, which has no finder, follows the perspective. A triple counts only when
+// the two timing patterns between its finders alternate in `gray`: finders of neighbouring
+// codes often form a plausible triangle, but never with a timing pattern between them.
+// Corners TL, TR, BR, BL.
+std::vector<std::array<cv::Point2d, 4>> AssembleSymbols(const std::vector<FinderPattern>& finders, const cv::Mat& gray);
 
 }  // namespace yardstick

@@ -2,6 +2,7 @@
 # outputs, never on the renderer's GL backend.
 add_library(yardstick_eval
   ablation.cc
+  regression_check.cc
   run_truth.cc
   score.cc
 )

@@ -1,3 +1,7 @@
 yardstick_add_test(generate_cli_test
   SOURCES generate_cli_test.cc
   LIBS yardstick::core opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d)
+
+yardstick_add_test(check_cli_test
+  SOURCES check_cli_test.cc
+  LIBS yardstick::core)

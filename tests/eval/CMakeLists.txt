@@ -1,3 +1,3 @@
 yardstick_add_test(eval_test
-  SOURCES score_test.cc
+  SOURCES regression_check_test.cc score_test.cc
   LIBS yardstick::eval yardstick::core)

@@ -1,0 +1,41 @@
+// `yardstick check` as the nightly job runs it: exit 0 on the baseline's own report, 1 when a
+// figure is perturbed beyond its tolerance, 2 on a malformed baseline.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/json_io.h"
+
+namespace fs = std::filesystem;
+
+namespace yardstick {
+namespace {
+
+int RunYardstick(const std::string& args) {
+  const int status = std::system((std::string(YARDSTICK_BINARY) + " " + args + " >/dev/null 2>&1").c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(CheckCliTest, PerturbedFigureFailsTheCheck) {
+  const fs::path root = fs::temp_directory_path() / ("yardstick_check_cli_" + std::to_string(::getpid()));
+  fs::create_directories(root / "report");
+  Json report = {{"cells", Json::array({{{"variant", "proposed"}, {"keypoints", "datazone"}, {"pnp", "ippe"},
+                                         {"mean_m", 0.1}, {"sd_m", 0.05}, {"median_m", 0.09}, {"located", 30}}})}};
+  WriteJsonAtomic(root / "report" / "ablation.json", report);
+  const std::string base = (root / "baseline.json").string();
+  ASSERT_EQ(RunYardstick("check --report " + (root / "report").string() + " --baseline " + base + " --update-baseline"), 0);
+  EXPECT_EQ(RunYardstick("check --report " + (root / "report").string() + " --baseline " + base), 0);
+  report["cells"][0]["mean_m"] = 0.2;  // tolerance is 0.025 m
+  WriteJsonAtomic(root / "report" / "ablation.json", report);
+  EXPECT_EQ(RunYardstick("check --report " + (root / "report").string() + " --baseline " + base), 1);
+  std::ofstream(base) << "{\"figures\": {\"x\": {\"value\": \"a\"}}}";
+  EXPECT_EQ(RunYardstick("check --report " + (root / "report").string() + " --baseline " + base), 2);
+  EXPECT_EQ(RunYardstick("check --report " + (root / "missing").string() + " --baseline " + base), 2);
+  fs::remove_all(root);
+}
+
+}  // namespace
+}  // namespace yardstick
