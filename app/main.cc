@@ -2,6 +2,8 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+
+#include <opencv2/core/utils/logger.hpp>
 #include <exception>
 
 #include "app/command.h"
@@ -10,6 +12,9 @@
 
 int main(int argc, char** argv) {
   using namespace yardstick;
+  // Our messages name the file and field; OpenCV's own log lines (backend probing for a video
+  // it cannot open, say) would only bury them.
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
   CLI::App app{"yardstick: a test bench for drone-based 3D localisation of inventory through QR codes\n"
                "(Yoon, Kim, Youn and Rhee, Appl. Sci. 2023, 13, 10830).",
                "yardstick"};

@@ -77,34 +77,40 @@ CameraModel ReadCameraYaml(const std::filesystem::path& path) {
   } catch (const cv::Exception& e) {
     throw InputError("camera file '" + path.string() + "' is not valid OpenCV YAML: " + e.what());
   }
-  const auto need = [&](const char* name) {
-    cv::FileNode node = fs[name];
-    if (node.empty()) throw InputError("camera file '" + path.string() + "': missing field '" + name + "'");
-    return node;
-  };
   CameraModel camera;
-  camera.width = static_cast<int>(need("image_width"));
-  camera.height = static_cast<int>(need("image_height"));
-  cv::Mat k, d;
-  need("camera_matrix") >> k;
-  if (k.rows != 3 || k.cols != 3) {
-    throw InputError("camera file '" + path.string() + "': camera_matrix must be 3x3, got " + std::to_string(k.rows) +
-                     "x" + std::to_string(k.cols));
-  }
-  k.convertTo(k, CV_64F);
-  camera.fx = k.at<double>(0, 0);
-  camera.fy = k.at<double>(1, 1);
-  camera.cx = k.at<double>(0, 2);
-  camera.cy = k.at<double>(1, 2);
-  cv::FileNode dist = fs["distortion_coefficients"];
-  if (!dist.empty()) {
-    dist >> d;
-    if (d.total() != 4 && d.total() != 5) {
-      throw InputError("camera file '" + path.string() + "': distortion_coefficients must hold 4 or 5 values, got " +
-                       std::to_string(d.total()));
+  try {
+    const auto need = [&](const char* name) {
+      cv::FileNode node = fs[name];
+      if (node.empty()) throw InputError("camera file '" + path.string() + "': missing field '" + name + "'");
+      return node;
+    };
+    camera.width = static_cast<int>(need("image_width"));
+    camera.height = static_cast<int>(need("image_height"));
+    cv::Mat k, d;
+    need("camera_matrix") >> k;
+    if (k.rows != 3 || k.cols != 3) {
+      throw InputError("camera file '" + path.string() + "': camera_matrix must be 3x3, got " + std::to_string(k.rows) +
+                       "x" + std::to_string(k.cols));
     }
-    d.convertTo(d, CV_64F);
-    for (size_t i = 0; i < d.total(); ++i) camera.distortion[i] = d.at<double>(static_cast<int>(i));
+    k.convertTo(k, CV_64F);
+    camera.fx = k.at<double>(0, 0);
+    camera.fy = k.at<double>(1, 1);
+    camera.cx = k.at<double>(0, 2);
+    camera.cy = k.at<double>(1, 2);
+    cv::FileNode dist = fs["distortion_coefficients"];
+    if (!dist.empty()) {
+      dist >> d;
+      if (d.total() != 4 && d.total() != 5) {
+        throw InputError("camera file '" + path.string() + "': distortion_coefficients must hold 4 or 5 values, got " +
+                         std::to_string(d.total()));
+      }
+      d.convertTo(d, CV_64F);
+      for (size_t i = 0; i < d.total(); ++i) camera.distortion[i] = d.at<double>(static_cast<int>(i));
+    }
+
+  } catch (const cv::Exception& e) {
+    // FileStorage asserts on a field of the wrong shape (a list where a map is expected).
+    throw InputError("camera file '" + path.string() + "' is malformed: " + e.err);
   }
   try {
     camera.Check();

@@ -62,7 +62,7 @@ class VideoSource final : public FrameSource {
   VideoSource(const fs::path& video, CameraModel camera) : camera_(camera), description_("video:" + video.string()) {
     std::error_code ec;
     if (!fs::is_regular_file(video, ec)) throw InputError("--video '" + video.string() + "' does not exist");
-    if (!capture_.open(video.string()) || !capture_.isOpened()) {
+    if (!capture_.open(video.string(), cv::CAP_FFMPEG) || !capture_.isOpened()) {
       throw InputError("--video '" + video.string() + "' cannot be opened as a video");
     }
     const double count = capture_.get(cv::CAP_PROP_FRAME_COUNT);

@@ -8,3 +8,6 @@ target_link_libraries(estimate_bench PRIVATE yardstick::estimator yardstick::cor
 add_executable(pnp_accuracy_bench pnp_accuracy_bench.cc ${estimate_bench_support})
 target_include_directories(pnp_accuracy_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/estimator)
 target_link_libraries(pnp_accuracy_bench PRIVATE yardstick::estimator yardstick::core)
+
+add_executable(front_half_bench front_half_bench.cc)
+target_link_libraries(front_half_bench PRIVATE yardstick::detector yardstick::core TBB::tbb)

@@ -5,3 +5,10 @@ yardstick_add_test(generate_cli_test
 yardstick_add_test(check_cli_test
   SOURCES check_cli_test.cc
   LIBS yardstick::core)
+
+if(TARGET yardstick::renderer_gl)
+  yardstick_add_test(estimate_cli_test
+    SOURCES estimate_cli_test.cc
+    LIBS yardstick::core)
+  add_dependencies(estimate_cli_test yardstick)
+endif()
