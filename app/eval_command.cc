@@ -16,6 +16,7 @@
 #include "eval/ablation.h"
 #include "eval/run_truth.h"
 #include "eval/score.h"
+#include "eval/segmentation_metrics.h"
 
 namespace yardstick {
 namespace {
@@ -118,6 +119,44 @@ int RunAblationCommand(AblationFlags& flags) {
   return kExitOk;
 }
 
+struct SegmentationFlags {
+  std::string dataset, run, out;
+  std::string segmenter = "classical";
+  bool quiet = false, overwrite = false;
+  SegmentationEvalOptions options;
+};
+
+int RunSegmentationCommand(const SegmentationFlags& flags) {
+  if (flags.dataset.empty() == flags.run.empty()) {
+    throw InputError("eval segmentation: give exactly one of --dataset DIR/<split> and --run RUN_DIR");
+  }
+  SegmentationEvalOptions options = flags.options;
+  options.quiet = flags.quiet;
+  options.Check();
+  CheckOutputDirectory(flags.out, flags.overwrite, "--out");
+  const bool run = !flags.run.empty();
+  const std::string source = run ? flags.run : flags.dataset;
+  // The oracle reads <folder>/masks/NNNNNN.png: a run's instance masks or a split's masks.
+  const std::unique_ptr<Segmenter> segmenter = MakeSegmenter(flags.segmenter, source);
+  const std::vector<ImageSegmentation> images = run ? EvaluateRunSegmentation(flags.run, *segmenter, options)
+                                                    : EvaluateDatasetSegmentation(flags.dataset, *segmenter, options);
+  SegmentationReportInfo info;
+  info.source_kind = run ? "run" : "dataset";
+  info.source = source;
+  info.segmenter = segmenter->name();
+  info.stride = options.stride;
+  info.min_side_px = options.min_side_px;
+  const SegmentationSummary summary = Summarise(images);
+  const std::string markdown = SegmentationMarkdown(summary, info);
+  StagedDirectory staged(flags.out, flags.overwrite);
+  WriteFileAtomic(staged.staging() / "segmentation.md", markdown);
+  WriteJsonAtomic(staged.staging() / "segmentation.json", SegmentationJson(summary, info, images));
+  staged.Commit();
+  std::fputs(markdown.c_str(), stdout);
+  std::printf("\nreport: %s (segmentation.md, segmentation.json)\n", flags.out.c_str());
+  return kExitOk;
+}
+
 }  // namespace
 
 void RegisterEvalCommand(CLI::App& app, CommandAction& action) {
@@ -144,6 +183,23 @@ void RegisterEvalCommand(CLI::App& app, CommandAction& action) {
   ablation->add_flag("--overwrite", ablation_flags->overwrite, "Replace an existing report folder");
   ablation->add_flag("--quiet", ablation_flags->quiet, "No progress line");
   ablation->callback([ablation_flags, &action] { action = [ablation_flags] { return RunAblationCommand(*ablation_flags); }; });
+
+  auto seg_flags = std::make_shared<SegmentationFlags>();
+  CLI::App* segmentation = eval->add_subcommand(
+      "segmentation", "The paper's Table 1: mean IoU of the segmenter's masks and the decoding rate, on a generated "
+                      "dataset split or a rendered run folder");
+  segmentation->add_option("--dataset", seg_flags->dataset, "A generated split, DIR/test (images/, masks/, annotations.json)");
+  segmentation->add_option("--run", seg_flags->run, "A run folder (frames/, masks/, frames.jsonl, markers.json)");
+  segmentation->add_option("--segmenter", seg_flags->segmenter, "classical | oracle")->default_str("classical");
+  segmentation->add_option("--out", seg_flags->out, "Report folder: segmentation.md, segmentation.json")->required();
+  segmentation->add_option("--stride", seg_flags->options.stride, "Every N-th image or frame")->default_val(1);
+  segmentation->add_option("--min-side", seg_flags->options.min_side_px,
+                           "Run folders: codes in the image with a side >= this many px count in the decoding rate")
+      ->default_val(60.0);
+  segmentation->add_option("--jobs", seg_flags->options.jobs, "Worker threads, 0 = all cores")->default_val(0);
+  segmentation->add_flag("--overwrite", seg_flags->overwrite, "Replace an existing report folder");
+  segmentation->add_flag("--quiet", seg_flags->quiet, "No progress line");
+  segmentation->callback([seg_flags, &action] { action = [seg_flags] { return RunSegmentationCommand(*seg_flags); }; });
 }
 
 }  // namespace yardstick

@@ -1,0 +1,431 @@
+#include "eval/segmentation_metrics.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <exception>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+#include <unordered_map>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "core/error.h"
+#include "core/progress.h"
+#include "estimator/front_half.h"
+
+namespace fs = std::filesystem;
+
+namespace yardstick {
+
+// ---- Pure metrics -------------------------------------------------------------------------
+
+MaskOverlap CompareMasks(const cv::Mat& predicted, const cv::Mat& truth) {
+  if (predicted.size() != truth.size()) {
+    throw std::invalid_argument("masks differ in size: predicted " + std::to_string(predicted.cols) + "x" +
+                                std::to_string(predicted.rows) + ", ground truth " + std::to_string(truth.cols) + "x" +
+                                std::to_string(truth.rows));
+  }
+  if (predicted.channels() != 1 || truth.channels() != 1) {
+    throw std::invalid_argument("masks must have one channel");
+  }
+  const cv::Mat p = predicted > 0, t = truth > 0;
+  MaskOverlap overlap;
+  overlap.predicted = cv::countNonZero(p);
+  overlap.truth = cv::countNonZero(t);
+  overlap.intersection = cv::countNonZero(p & t);
+  overlap.union_pixels = overlap.predicted + overlap.truth - overlap.intersection;
+  overlap.iou = overlap.union_pixels == 0 ? 1.0
+                                          : static_cast<double>(overlap.intersection) / static_cast<double>(overlap.union_pixels);
+  return overlap;
+}
+
+int CountDecoded(const std::vector<std::string>& truth, const std::vector<std::string>& decoded) {
+  std::map<std::string, int> available;
+  for (const std::string& payload : decoded) ++available[payload];
+  int found = 0;
+  for (const std::string& payload : truth) {
+    auto it = available.find(payload);
+    if (it != available.end() && it->second > 0) {
+      --it->second;
+      ++found;
+    }
+  }
+  return found;
+}
+
+SegmentationSummary Summarise(const std::vector<ImageSegmentation>& images) {
+  SegmentationSummary s;
+  s.images = static_cast<int>(images.size());
+  double iou_sum = 0.0;
+  int64_t intersection = 0, union_pixels = 0;
+  for (const ImageSegmentation& image : images) {
+    iou_sum += image.overlap.iou;
+    intersection += image.overlap.intersection;
+    union_pixels += image.overlap.union_pixels;
+    s.codes += image.codes;
+    s.decoded += image.decoded;
+    s.codes_in_view += image.codes_in_view;
+    s.decoded_in_view += image.decoded_in_view;
+    s.spurious += image.spurious;
+  }
+  s.mean_iou = images.empty() ? 0.0 : iou_sum / static_cast<double>(images.size());
+  s.pooled_iou = union_pixels == 0 ? 1.0 : static_cast<double>(intersection) / static_cast<double>(union_pixels);
+  s.decoding_rate = s.codes == 0 ? 0.0 : static_cast<double>(s.decoded) / s.codes;
+  s.decoding_rate_in_view = s.codes_in_view == 0 ? 0.0 : static_cast<double>(s.decoded_in_view) / s.codes_in_view;
+  return s;
+}
+
+namespace {
+
+std::string Format(const char* format, double value) {
+  char text[64];
+  std::snprintf(text, sizeof(text), format, value);
+  return text;
+}
+
+std::string Percent(double rate) { return Format("%.2f%%", 100.0 * rate); }
+
+std::string Thousands(int n) {
+  std::string digits = std::to_string(n), out;
+  for (size_t i = 0; i < digits.size(); ++i) {
+    if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
+    out += digits[i];
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string SegmentationMarkdown(const SegmentationSummary& s, const SegmentationReportInfo& info) {
+  const bool run = info.source_kind == "run";
+  std::string md = "# Segmentation: the paper's Table 1 layout\n\n";
+  md += "Source: " + std::string(run ? "run folder" : "dataset split") + " `" + info.source + "`, " +
+        std::to_string(s.images) + (run ? " frames" : " images");
+  if (info.stride > 1) md += " (every " + std::to_string(info.stride) + "th)";
+  md += "; segmenter `" + info.segmenter + "`.\n\n";
+  md += "| Model | IoU | Decoding rate |\n";
+  md += "|---|---|---|\n";
+  md += "| " + info.segmenter + " (ours) | " + Format("%.4f", s.mean_iou) + " | " + Percent(s.decoding_rate) + " (" +
+        Thousands(s.decoded) + " / " + Thousands(s.codes) + " codes) |\n";
+  md += "| U-Net++ / Xception (paper) | " + Format("%.4f", kPaperIou) + " | " + Percent(kPaperDecodingRate) + " (" +
+        Thousands(kPaperCodes) + " codes) |\n\n";
+  md += "- IoU: mean over " + std::string(run ? "frames" : "images") +
+        " of |predicted ∩ truth| / |predicted ∪ truth| (foreground = mask > 0; 1 where both are empty); "
+        "pooled over all pixels: " +
+        Format("%.4f", s.pooled_iou) + ".\n";
+  if (run) {
+    md += "- Decoding rate: codes wholly in the frame with a shortest projected edge >= " +
+          Format("%.0f", info.min_side_px) + " px (a readable size), counted once per frame; over every code in view (any size, " +
+          "partly outside or occluded included): " +
+          Percent(s.decoding_rate_in_view) + " (" + Thousands(s.decoded_in_view) + " / " + Thousands(s.codes_in_view) + ").\n";
+  } else {
+    md += "- Decoding rate: annotated codes whose payload the front half (segment -> quads -> decode) returns.\n";
+  }
+  md += "- Decoded payloads matching no ground-truth code: " + Thousands(s.spurious) + ".\n";
+  return md;
+}
+
+Json SegmentationJson(const SegmentationSummary& s, const SegmentationReportInfo& info,
+                      const std::vector<ImageSegmentation>& images) {
+  Json per_image = Json::array();
+  for (const ImageSegmentation& image : images) {
+    per_image.push_back({{"index", image.index},
+                         {"name", image.name},
+                         {"iou", image.overlap.iou},
+                         {"intersection_px", image.overlap.intersection},
+                         {"union_px", image.overlap.union_pixels},
+                         {"predicted_px", image.overlap.predicted},
+                         {"truth_px", image.overlap.truth},
+                         {"codes", image.codes},
+                         {"decoded", image.decoded},
+                         {"codes_in_view", image.codes_in_view},
+                         {"decoded_in_view", image.decoded_in_view},
+                         {"spurious", image.spurious},
+                         {"candidates", image.candidates}});
+  }
+  Json decoding = {{"codes", s.codes}, {"decoded", s.decoded}, {"rate", s.decoding_rate}};
+  if (info.source_kind == "run") {
+    decoding["min_side_px"] = info.min_side_px;
+    decoding["in_view"] = {{"codes", s.codes_in_view}, {"decoded", s.decoded_in_view}, {"rate", s.decoding_rate_in_view}};
+  }
+  decoding["spurious"] = s.spurious;
+  return {{"source", {{"kind", info.source_kind}, {"path", info.source}, {"stride", info.stride}}},
+          {"segmenter", info.segmenter},
+          {"images", s.images},
+          {"iou", {{"mean", s.mean_iou}, {"pooled", s.pooled_iou}}},
+          {"decoding", decoding},
+          {"paper", {{"model", "U-Net++ / Xception"}, {"iou", kPaperIou}, {"decoding_rate", kPaperDecodingRate}, {"codes", kPaperCodes}}},
+          {"per_image", per_image}};
+}
+
+// ---- Evaluation drivers -------------------------------------------------------------------
+
+void SegmentationEvalOptions::Check() const {
+  if (jobs < 0) throw InputError("--jobs = " + std::to_string(jobs) + ": must be 0 (all cores) or more");
+  if (stride < 1) throw InputError("--stride = " + std::to_string(stride) + ": must be 1 or more");
+  if (!(min_side_px >= 0.0)) throw InputError("minimum side must be >= 0 px");
+}
+
+namespace {
+
+// Hands DetectCodes a mask computed once, so the IoU and the decoding see the same mask.
+class FixedMaskSegmenter final : public Segmenter {
+ public:
+  FixedMaskSegmenter(cv::Mat mask, std::string name) : mask_(std::move(mask)), name_(std::move(name)) {}
+  cv::Mat Segment(const Frame&) const override { return mask_; }
+  std::string name() const override { return name_; }
+
+ private:
+  cv::Mat mask_;
+  std::string name_;
+};
+
+// One image to evaluate: where its pixels and mask are, and which payloads it holds.
+struct Item {
+  int index = 0;
+  std::string name;
+  fs::path image, mask;
+  std::vector<std::string> readable;  // counted in the decoding rate
+  std::vector<std::string> in_view;   // every code in view
+};
+
+cv::Mat ReadImage(const fs::path& path) {
+  cv::Mat image = cv::imread(path.string(), cv::IMREAD_COLOR);
+  if (image.empty()) throw InputError("cannot read image '" + path.string() + "'");
+  return image;
+}
+
+cv::Mat ReadMask(const fs::path& path) {
+  cv::Mat mask = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
+  if (mask.empty()) throw InputError("cannot read mask '" + path.string() + "'");
+  if (mask.channels() != 1) throw InputError("mask '" + path.string() + "': expected one channel, found " + std::to_string(mask.channels()));
+  return mask;
+}
+
+ImageSegmentation EvaluateItem(const Item& item, const Segmenter& segmenter) {
+  Frame frame;
+  frame.index = item.index;
+  frame.image = ReadImage(item.image);
+  const cv::Mat truth = ReadMask(item.mask);
+  if (truth.size() != frame.image.size()) {
+    throw InputError("mask '" + item.mask.string() + "' is " + std::to_string(truth.cols) + "x" + std::to_string(truth.rows) +
+                     " but its image is " + std::to_string(frame.image.cols) + "x" + std::to_string(frame.image.rows));
+  }
+  cv::Mat predicted = segmenter.Segment(frame);
+  if (predicted.size() != truth.size() || predicted.channels() != 1) {
+    throw std::runtime_error("segmenter " + segmenter.name() + " returned a mask of the wrong size for " + item.name);
+  }
+  ImageSegmentation result;
+  result.index = item.index;
+  result.name = item.name;
+  result.overlap = CompareMasks(predicted, truth);
+  const FixedMaskSegmenter fixed(predicted, segmenter.name());
+  const FrameDetections detections = DetectCodes(frame, fixed);
+  std::vector<std::string> decoded;
+  for (const CodeDetection& code : detections.codes) decoded.push_back(code.payload);
+  result.candidates = detections.candidates;
+  result.codes = static_cast<int>(item.readable.size());
+  result.decoded = CountDecoded(item.readable, decoded);
+  result.codes_in_view = static_cast<int>(item.in_view.size());
+  result.decoded_in_view = CountDecoded(item.in_view, decoded);
+  result.spurious = static_cast<int>(decoded.size()) - CountDecoded(decoded, item.in_view);
+  return result;
+}
+
+std::vector<ImageSegmentation> EvaluateItems(const std::vector<Item>& items, const Segmenter& segmenter,
+                                             const SegmentationEvalOptions& options) {
+  std::vector<ImageSegmentation> results(items.size());
+  int threads = options.jobs > 0 ? options.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = std::max(1, std::min<int>(threads, static_cast<int>(items.size())));
+  Progress progress("segment", static_cast<int64_t>(items.size()), options.quiet);
+  std::atomic<size_t> next{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  auto work = [&] {
+    for (size_t i = next++; i < items.size() && !failed; i = next++) {
+      try {
+        results[i] = EvaluateItem(items[i], segmenter);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
+        failed = true;
+      }
+      progress.Advance();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& thread : pool) thread.join();
+  progress.Finish();
+  if (error) std::rethrow_exception(error);
+  return results;
+}
+
+std::string IndexedName(int index, const char* extension) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "%06d%s", index, extension);
+  return name;
+}
+
+void RequireFile(const fs::path& path, const std::string& what) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) throw InputError(what + ": '" + path.string() + "' is missing");
+}
+
+void RequireFolder(const fs::path& path, const std::string& what) {
+  std::error_code ec;
+  if (!fs::is_directory(path, ec)) throw InputError(what + ": '" + path.string() + "' is not a folder");
+}
+
+const Json& Field(const Json& object, const char* key, const fs::path& file, const std::string& where) {
+  if (!object.is_object() || !object.contains(key)) {
+    throw InputError("'" + file.string() + "': " + where + " has no field '" + key + "'");
+  }
+  return object[key];
+}
+
+}  // namespace
+
+std::vector<ImageSegmentation> EvaluateDatasetSegmentation(const fs::path& split_dir, const Segmenter& segmenter,
+                                                           const SegmentationEvalOptions& options) {
+  options.Check();
+  RequireFolder(split_dir, "--dataset");
+  RequireFolder(split_dir / "images", "--dataset");
+  RequireFolder(split_dir / "masks", "--dataset");
+  const fs::path annotations_path = split_dir / "annotations.json";
+  RequireFile(annotations_path, "--dataset");
+  const Json coco = ReadJsonFile(annotations_path);
+  const Json& images = Field(coco, "images", annotations_path, "the top level");
+  const Json& annotations = Field(coco, "annotations", annotations_path, "the top level");
+  if (!images.is_array() || !annotations.is_array()) {
+    throw InputError("'" + annotations_path.string() + "': 'images' and 'annotations' must be arrays");
+  }
+  std::vector<Item> all;
+  std::unordered_map<int64_t, size_t> by_id;
+  for (size_t i = 0; i < images.size(); ++i) {
+    const std::string where = "images[" + std::to_string(i) + "]";
+    const Json& id = Field(images[i], "id", annotations_path, where);
+    const Json& file_name = Field(images[i], "file_name", annotations_path, where);
+    if (!id.is_number_integer() || !file_name.is_string()) {
+      throw InputError("'" + annotations_path.string() + "': " + where + " needs an integer 'id' and a string 'file_name'");
+    }
+    const std::string base = fs::path(file_name.get<std::string>()).filename().string();
+    Item item;
+    item.name = "images/" + base;
+    item.image = split_dir / "images" / base;
+    item.mask = split_dir / "masks" / (fs::path(base).stem().string() + ".png");
+    try {
+      item.index = std::stoi(fs::path(base).stem().string());
+    } catch (const std::exception&) {
+      item.index = static_cast<int>(i);  // the oracle segmenter needs NNNNNN names
+    }
+    if (!by_id.emplace(id.get<int64_t>(), all.size()).second) {
+      throw InputError("'" + annotations_path.string() + "': " + where + ".id = " + std::to_string(id.get<int64_t>()) + " is repeated");
+    }
+    all.push_back(std::move(item));
+  }
+  for (size_t a = 0; a < annotations.size(); ++a) {
+    const std::string where = "annotations[" + std::to_string(a) + "]";
+    const Json& image_id = Field(annotations[a], "image_id", annotations_path, where);
+    const Json& payload = Field(annotations[a], "payload", annotations_path, where);
+    if (!image_id.is_number_integer() || !payload.is_string()) {
+      throw InputError("'" + annotations_path.string() + "': " + where + " needs an integer 'image_id' and a string 'payload'");
+    }
+    auto it = by_id.find(image_id.get<int64_t>());
+    if (it == by_id.end()) {
+      throw InputError("'" + annotations_path.string() + "': " + where + ".image_id = " +
+                       std::to_string(image_id.get<int64_t>()) + " names no image");
+    }
+    all[it->second].readable.push_back(payload.get<std::string>());
+    all[it->second].in_view.push_back(payload.get<std::string>());
+  }
+  std::sort(all.begin(), all.end(), [](const Item& x, const Item& y) { return x.name < y.name; });
+  std::vector<Item> items;
+  for (size_t i = 0; i < all.size(); i += static_cast<size_t>(options.stride)) {
+    RequireFile(all[i].image, "--dataset");
+    RequireFile(all[i].mask, "--dataset");
+    items.push_back(std::move(all[i]));
+  }
+  if (items.empty()) throw InputError("--dataset '" + split_dir.string() + "': annotations.json lists no image");
+  return EvaluateItems(items, segmenter, options);
+}
+
+std::vector<ImageSegmentation> EvaluateRunSegmentation(const fs::path& run_dir, const Segmenter& segmenter,
+                                                       const SegmentationEvalOptions& options) {
+  options.Check();
+  RequireFolder(run_dir, "--run");
+  RequireFolder(run_dir / "frames", "--run");
+  RequireFolder(run_dir / "masks", "--run");
+  const fs::path markers_path = run_dir / "markers.json", frames_path = run_dir / "frames.jsonl";
+  RequireFile(markers_path, "--run");
+  RequireFile(frames_path, "--run");
+  const Json markers_json = ReadJsonFile(markers_path);
+  const Json& markers = Field(markers_json, "markers", markers_path, "the top level");
+  if (!markers.is_array()) throw InputError("'" + markers_path.string() + "': 'markers' must be an array");
+  std::unordered_map<std::string, std::string> payload_of;
+  for (size_t m = 0; m < markers.size(); ++m) {
+    const std::string where = "markers[" + std::to_string(m) + "]";
+    const Json& id = Field(markers[m], "id", markers_path, where);
+    const Json& payload = Field(markers[m], "payload", markers_path, where);
+    if (!id.is_string() || !payload.is_string()) {
+      throw InputError("'" + markers_path.string() + "': " + where + " needs a string 'id' and 'payload'");
+    }
+    payload_of[id.get<std::string>()] = payload.get<std::string>();
+  }
+  std::ifstream in(frames_path);
+  if (!in) throw InputError("cannot read '" + frames_path.string() + "'");
+  std::vector<Item> items;
+  std::string line;
+  for (int line_number = 1, frame_number = 0; std::getline(in, line); ++line_number) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const int position = frame_number++;
+    if (position % options.stride != 0) continue;
+    const std::string where = "line " + std::to_string(line_number);
+    Json frame;
+    try {
+      frame = Json::parse(line);
+    } catch (const Json::parse_error& e) {
+      throw InputError("'" + frames_path.string() + "' " + where + ": " + e.what());
+    }
+    const Json& index = Field(frame, "frame", frames_path, where);
+    const Json& in_view = Field(frame, "markers", frames_path, where);
+    if (!index.is_number_integer() || !in_view.is_array()) {
+      throw InputError("'" + frames_path.string() + "' " + where + " needs an integer 'frame' and an array 'markers'");
+    }
+    Item item;
+    item.index = index.get<int>();
+    item.mask = run_dir / "masks" / IndexedName(item.index, ".png");
+    item.image = run_dir / "frames" / IndexedName(item.index, ".png");
+    std::error_code ec;
+    if (!fs::is_regular_file(item.image, ec)) item.image = run_dir / "frames" / IndexedName(item.index, ".jpg");
+    item.name = "frames/" + item.image.filename().string();
+    RequireFile(item.image, "--run");
+    RequireFile(item.mask, "--run");
+    for (size_t k = 0; k < in_view.size(); ++k) {
+      const std::string at = where + " markers[" + std::to_string(k) + "]";
+      const Json& id = Field(in_view[k], "id", frames_path, at);
+      const Json& in_image = Field(in_view[k], "in_image", frames_path, at);
+      const Json& side_px = Field(in_view[k], "side_px", frames_path, at);
+      if (!id.is_string() || !in_image.is_boolean() || !side_px.is_number()) {
+        throw InputError("'" + frames_path.string() + "' " + at + " needs a string 'id', a boolean 'in_image' and a number 'side_px'");
+      }
+      auto payload = payload_of.find(id.get<std::string>());
+      if (payload == payload_of.end()) {
+        throw InputError("'" + frames_path.string() + "' " + at + ".id = '" + id.get<std::string>() + "' is not in markers.json");
+      }
+      item.in_view.push_back(payload->second);
+      if (in_image.get<bool>() && side_px.get<double>() >= options.min_side_px) item.readable.push_back(payload->second);
+    }
+    items.push_back(std::move(item));
+  }
+  if (items.empty()) throw InputError("'" + frames_path.string() + "' lists no frame");
+  return EvaluateItems(items, segmenter, options);
+}
+
+}  // namespace yardstick
