@@ -2,6 +2,8 @@
 // figure is perturbed beyond its tolerance, 2 on a malformed baseline.
 #include <gtest/gtest.h>
 
+#include "tests/cli_runner.h"
+
 #include <sys/wait.h>
 
 #include <filesystem>
@@ -13,11 +15,6 @@ namespace fs = std::filesystem;
 
 namespace yardstick {
 namespace {
-
-int RunYardstick(const std::string& args) {
-  const int status = std::system((std::string(YARDSTICK_BINARY) + " " + args + " >/dev/null 2>&1").c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
 TEST(CheckCliTest, PerturbedFigureFailsTheCheck) {
   const fs::path root = fs::temp_directory_path() / ("yardstick_check_cli_" + std::to_string(::getpid()));

@@ -1,6 +1,8 @@
 // `yardstick estimate` and `eval score` end to end on a small rendered run.
 #include <gtest/gtest.h>
 
+#include "tests/cli_runner.h"
+
 #include <sys/wait.h>
 
 #include <filesystem>
@@ -13,11 +15,6 @@ namespace fs = std::filesystem;
 
 namespace yardstick {
 namespace {
-
-int RunYardstick(const std::string& args) {
-  const int status = std::system((std::string(YARDSTICK_BINARY) + " " + args + " >/dev/null 2>&1").c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
 std::string ReadText(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);

@@ -2,6 +2,8 @@
 // on the files it writes.
 #include <gtest/gtest.h>
 
+#include "tests/cli_runner.h"
+
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -21,12 +23,6 @@ namespace fs = std::filesystem;
 
 namespace yardstick {
 namespace {
-
-int RunYardstick(const std::string& args) {
-  const std::string command = std::string(YARDSTICK_BINARY) + " " + args + " >/dev/null 2>&1";
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
 std::string ReadBytes(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);

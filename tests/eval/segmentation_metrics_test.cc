@@ -2,6 +2,8 @@
 // a tiny generated dataset through `yardstick eval segmentation`.
 #include <gtest/gtest.h>
 
+#include "tests/cli_runner.h"
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -23,11 +25,6 @@ namespace fs = std::filesystem;
 
 namespace yardstick {
 namespace {
-
-int RunYardstick(const std::string& args) {
-  const int status = std::system((std::string(YARDSTICK_BINARY) + " " + args + " >/dev/null 2>&1").c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
 cv::Mat Box(int x, int y, int w, int h, int size = 20) {
   cv::Mat mask = cv::Mat::zeros(size, size, CV_8UC1);
