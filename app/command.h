@@ -19,5 +19,8 @@ void RegisterCheckCommand(CLI::App& app, CommandAction& action);
 #if YARDSTICK_HAVE_RENDER
 void RegisterRenderCommand(CLI::App& app, CommandAction& action);
 #endif
+#if YARDSTICK_HAVE_GL
+void RegisterSweepCommand(CLI::App& app, CommandAction& action);
+#endif
 
 }  // namespace yardstick

@@ -25,6 +25,9 @@ int main(int argc, char** argv) {
 #if YARDSTICK_HAVE_RENDER
   RegisterRenderCommand(app, action);
 #endif
+#if YARDSTICK_HAVE_GL
+  RegisterSweepCommand(app, action);
+#endif
   RegisterEstimateCommand(app, action);
   RegisterEvalCommand(app, action);
   RegisterCheckCommand(app, action);

@@ -5,8 +5,10 @@ add_library(yardstick_eval
   regression_check.cc
   run_truth.cc
   score.cc
+  sweep_config.cc
+  sweep_results.cc
   segmentation_metrics.cc
 )
 add_library(yardstick::eval ALIAS yardstick_eval)
 target_link_libraries(yardstick_eval PUBLIC yardstick::core yardstick::estimator Eigen3::Eigen opencv_core
-  PRIVATE yardstick::detector opencv_imgproc opencv_imgcodecs)
+  PRIVATE yardstick::detector opencv_imgproc opencv_imgcodecs yaml-cpp)

@@ -12,3 +12,10 @@ if(TARGET yardstick::renderer_gl)
     LIBS yardstick::core)
   add_dependencies(estimate_cli_test yardstick)
 endif()
+
+if(TARGET yardstick::renderer_gl)
+  yardstick_add_test(sweep_cli_test
+    SOURCES sweep_cli_test.cc
+    LIBS yardstick::core)
+  add_dependencies(sweep_cli_test yardstick)
+endif()

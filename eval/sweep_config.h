@@ -1,0 +1,57 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "estimator/pnp.h"
+
+namespace yardstick {
+
+// A sweep: a grid over scene parameters (dotted paths into the scene file, e.g.
+// `sensor.noise_sigma`), N Monte Carlo trials per cell, each trial rendered in memory,
+// estimated and scored. Schema: docs/sweeps.md.
+struct SweepAxis {
+  std::string path;
+  std::vector<std::string> values;  // YAML scalars, set as text into the scene
+};
+
+struct SweepConfig {
+  std::filesystem::path source;
+  std::string name;
+  uint64_t seed = 0;
+  std::filesystem::path scene;
+  int trials_per_cell = 1;
+  std::vector<std::pair<std::string, std::string>> scene_overrides;  // every trial
+  std::vector<SweepAxis> grid;
+  std::string segmenter = "classical";
+  std::vector<KeypointSet> keypoints = {KeypointSet::kDataZone};
+  std::vector<PnpMethod> pnp = {PnpMethod::kIppe};
+
+  int cells() const;
+  int trials() const { return cells() * trials_per_cell; }
+};
+
+// Throws InputError naming the file, field and value: unknown keys, an empty grid axis, a
+// non-positive trial count, an unknown solver.
+SweepConfig LoadSweepConfig(const std::filesystem::path& path);
+
+struct TrialSpec {
+  int index = 0;  // global trial index: seeds derive from (sweep seed, index)
+  int cell = 0;
+  int repeat = 0;
+  std::vector<std::pair<std::string, std::string>> assignment;  // grid values of the cell
+  uint64_t seed = 0;
+};
+TrialSpec MakeTrial(const SweepConfig& config, int index);
+
+// The scene file's text with the overrides and the trial's assignment applied.
+std::string TrialSceneYaml(const SweepConfig& config, const TrialSpec& trial);
+
+// `--shard K/N` (1-based): trials with index % N == K - 1. Throws InputError when malformed
+// or out of range.
+std::pair<int, int> ParseShard(const std::string& text);
+
+}  // namespace yardstick
