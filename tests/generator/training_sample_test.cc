@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 
 #include <opencv2/imgcodecs.hpp>
@@ -43,12 +45,15 @@ double IoU(const cv::Mat& a, const cv::Mat& b) {
 }
 
 std::shared_ptr<BackgroundLibrary> TestBackgrounds() {
-  // A folder of two procedural images keeps the test independent of installed wallpapers.
-  const fs::path folder = fs::temp_directory_path() / "yardstick_test_backgrounds";
+  // A folder of two procedural images keeps the test independent of installed wallpapers. One
+  // folder per test process: ctest runs the tests of this file in parallel processes.
+  const fs::path folder = fs::temp_directory_path() /
+                          ("yardstick_test_backgrounds_" + std::to_string(::getpid()) + "_" +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name());
   fs::create_directories(folder);
   for (int i = 0; i < 2; ++i) {
     Rng rng(100 + i);
-    cv::imwrite((folder / ("bg" + std::to_string(i) + ".png")).string(), ProceduralBackground(rng, 700));
+    WriteImageAtomic(folder / ("bg" + std::to_string(i) + ".png"), ProceduralBackground(rng, 700));
   }
   return BackgroundLibrary::FromFolder(folder);
 }
