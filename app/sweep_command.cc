@@ -73,15 +73,7 @@ std::vector<Json> RunTrial(const SweepConfig& config, const TrialSpec& trial, in
       options.pnp = pnp;
       options.num_threads = 1;
       const EstimateResult result = EstimatePositions(header, frames, options);
-      std::vector<EstimatedPosition> estimated;
-      for (const InventoryEstimate& code : result.inventory) {
-        EstimatedPosition e;
-        e.payload = code.payload;
-        e.status = std::string(ToString(code.status));
-        e.position = code.position;
-        estimated.push_back(e);
-      }
-      const ScoreReport report = ScoreEstimate(truth, estimated);
+      const ScoreReport report = ScoreEstimate(truth, ToEstimatedPositions(result.inventory));
       rows.push_back({{"trial", trial.index},
                       {"trials_total", config.trials()},
                       {"cell", trial.cell},

@@ -69,15 +69,7 @@ std::vector<AblationCell> RunAblation(const std::vector<AblationRun>& runs, cons
         std::vector<double> errors;
         for (const AblationRun& run : runs) {
           const EstimateResult result = EstimatePositions(run.header, run.frames, estimator);
-          std::vector<EstimatedPosition> estimated;
-          for (const InventoryEstimate& code : result.inventory) {
-            EstimatedPosition e;
-            e.payload = code.payload;
-            e.status = std::string(ToString(code.status));
-            e.position = code.position;
-            estimated.push_back(e);
-          }
-          const ScoreReport report = ScoreEstimate(run.truth, estimated);
+          const ScoreReport report = ScoreEstimate(run.truth, ToEstimatedPositions(result.inventory));
           for (const CodeScore& score : report.codes) {
             if (score.error_m) errors.push_back(*score.error_m);
             cell.per_code.push_back(score);

@@ -30,6 +30,20 @@ ErrorStats ComputeErrorStats(std::vector<double> errors) {
   return stats;
 }
 
+std::vector<EstimatedPosition> ToEstimatedPositions(const std::vector<InventoryEstimate>& inventory) {
+  std::vector<EstimatedPosition> estimated;
+  for (const InventoryEstimate& code : inventory) {
+    EstimatedPosition e;
+    e.payload = code.payload;
+    e.status = std::string(ToString(code.status));
+    e.position = code.position;
+    e.frames_used = code.frames_used;
+    e.pairs_used = code.pairs_used;
+    estimated.push_back(e);
+  }
+  return estimated;
+}
+
 ScoreReport ScoreEstimate(const std::vector<TruthMarker>& truth, const std::vector<EstimatedPosition>& estimate) {
   std::map<std::string, const EstimatedPosition*> by_payload;
   for (const EstimatedPosition& code : estimate) by_payload[code.payload] = &code;

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include "estimator/estimate_io.h"
+#include "estimator/position_estimator.h"
 #include "eval/run_truth.h"
 
 namespace yardstick {
@@ -34,6 +35,9 @@ struct ScoreReport {
 };
 
 ErrorStats ComputeErrorStats(std::vector<double> errors);
+
+// The back half's per-code results in the form eval scores (as estimate.json would give them).
+std::vector<EstimatedPosition> ToEstimatedPositions(const std::vector<InventoryEstimate>& inventory);
 
 // One sample per inventory code of the run.
 ScoreReport ScoreEstimate(const std::vector<TruthMarker>& truth, const std::vector<EstimatedPosition>& estimate);
