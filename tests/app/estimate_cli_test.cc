@@ -16,13 +16,6 @@ namespace fs = std::filesystem;
 namespace yardstick {
 namespace {
 
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 Json WithoutTimings(Json json) {
   json.erase("timings");
   return json;

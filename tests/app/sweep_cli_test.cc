@@ -15,13 +15,6 @@ namespace fs = std::filesystem;
 namespace yardstick {
 namespace {
 
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 class SweepCliTest : public ::testing::Test {
  protected:
   void SetUp() override {
