@@ -12,6 +12,21 @@ endif()
 option(YARDSTICK_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(YARDSTICK_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(YARDSTICK_BUILD_RENDERER "Build the renderer (OSMesa) and `yardstick render`" ON)
+# `yardstick train` runs train/train.py with Debian's python3-torch; inference (`--segmenter
+# model:`) needs only OpenCV's dnn module and is built either way (docs/segmentation.md).
+option(YARDSTICK_BUILD_TRAINING "Build `yardstick train` (needs /usr/bin/python3 with torch) and its tests" ON)
+if(YARDSTICK_BUILD_TRAINING)
+  set(YARDSTICK_PYTHON /usr/bin/python3 CACHE FILEPATH "Python interpreter with torch, numpy and PIL for yardstick train")
+  execute_process(COMMAND ${YARDSTICK_PYTHON} -c "import torch, numpy, PIL; print(torch.__version__)"
+    RESULT_VARIABLE yardstick_torch_rc OUTPUT_VARIABLE yardstick_torch_version ERROR_VARIABLE yardstick_torch_error
+    OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(NOT yardstick_torch_rc EQUAL 0)
+    message(FATAL_ERROR "YARDSTICK_BUILD_TRAINING is ON but '${YARDSTICK_PYTHON}' cannot import torch, numpy and PIL "
+      "(${yardstick_torch_error}). Install python3-torch python3-numpy python3-pil (scripts/install-deps.sh), "
+      "point YARDSTICK_PYTHON at such an interpreter, or configure with -DYARDSTICK_BUILD_TRAINING=OFF.")
+  endif()
+  message(STATUS "yardstick train: ${YARDSTICK_PYTHON} with torch ${yardstick_torch_version}")
+endif()
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 

@@ -4,6 +4,7 @@ add_executable(yardstick
   eval_command.cc
   generate_command.cc
   main.cc
+  train_command.cc
 )
 target_link_libraries(yardstick PRIVATE
   yardstick::core yardstick::generator yardstick::detector yardstick::estimator yardstick::eval CLI11::CLI11)
@@ -18,6 +19,10 @@ if(TARGET yardstick::render_pipeline)
     target_link_libraries(yardstick PRIVATE yardstick::renderer_gl)
     target_compile_definitions(yardstick PRIVATE YARDSTICK_HAVE_GL=1)
   endif()
+endif()
+if(YARDSTICK_BUILD_TRAINING)
+  target_compile_definitions(yardstick PRIVATE YARDSTICK_HAVE_TRAINING=1
+    YARDSTICK_PYTHON="${YARDSTICK_PYTHON}" YARDSTICK_TRAIN_SCRIPT="${PROJECT_SOURCE_DIR}/train/train.py")
 endif()
 # The binary lands at build/yardstick, where README and scripts expect it.
 set_target_properties(yardstick PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

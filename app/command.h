@@ -16,6 +16,7 @@ void RegisterGenerateCommand(CLI::App& app, CommandAction& action);
 void RegisterEstimateCommand(CLI::App& app, CommandAction& action);
 void RegisterEvalCommand(CLI::App& app, CommandAction& action);
 void RegisterCheckCommand(CLI::App& app, CommandAction& action);
+void RegisterTrainCommand(CLI::App& app, CommandAction& action);
 #if YARDSTICK_HAVE_RENDER
 void RegisterRenderCommand(CLI::App& app, CommandAction& action);
 #endif

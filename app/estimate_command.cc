@@ -28,9 +28,12 @@ struct EstimateFlags {
   std::string segmenter = "classical";
   std::string keypoints = "datazone";
   std::string pnp = "ippe";
+  std::string method = "paper", position;
   bool no_dbscan = false, no_correction = false, quiet = false;
+  bool disambiguate = false, refine_pose = false;
   double fps = 30.0;
   int jobs = 0;
+  bool keypoints_given = false;
   EstimatorOptions options;
 };
 
@@ -45,6 +48,12 @@ int RunEstimate(EstimateFlags& flags) {
   options.pnp = ParsePnpMethod(flags.pnp);
   options.use_dbscan = !flags.no_dbscan;
   options.use_correction = !flags.no_correction;
+  // The preset first, then the single switches on top of it (they only ever add).
+  ApplyMethodPreset(flags.method, options);
+  if (flags.method == "best" && flags.keypoints_given) options.keypoints = ParseKeypointSet(flags.keypoints);
+  if (!flags.position.empty()) options.position = ParsePositionMethod(flags.position);
+  if (flags.disambiguate) options.disambiguate_pose = true;
+  if (flags.refine_pose) options.refine_pose = true;
   options.num_threads = flags.jobs;
   options.Check();
   if (fs::is_directory(flags.out)) throw InputError("--out '" + flags.out + "' is a folder; expected a file name");
@@ -108,15 +117,29 @@ void RegisterEstimateCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("--out", flags->out, "estimate.json to write")->required();
   cmd->add_option("--detections-out", flags->detections_out, "Also save the detections (JSON lines)");
   cmd->add_option("--segmenter", flags->segmenter, "classical | oracle (run folders only)")->default_str("classical");
-  cmd->add_option("--keypoints", flags->keypoints, "PnP keypoints of the ground code: quad | datazone")->default_str("datazone");
+  CLI::Option* keypoints =
+      cmd->add_option("--keypoints", flags->keypoints, "PnP keypoints of the ground code: quad | datazone | patterns")
+          ->default_str("datazone");
   cmd->add_option("--pnp", flags->pnp, "epnp (the paper's) | ippe | ippe_square | sqpnp | iterative")->default_str("ippe");
   cmd->add_flag("--no-dbscan", flags->no_dbscan, "Keep every frame (no DBSCAN over drone positions)");
   cmd->add_flag("--no-correction", flags->no_correction, "Plain mean of pair midpoints instead of the sin-weighted one");
   cmd->add_option("--dbscan-eps", flags->options.dbscan_eps, "DBSCAN radius, metres")->default_val(0.2);
   cmd->add_option("--dbscan-min-pts", flags->options.dbscan_min_pts, "DBSCAN minPts (counts the point itself)")->default_val(3);
+  cmd->add_option("--method", flags->method,
+                  "paper (the defaults) | best (patterns, disambiguation, Ceres pose refinement, reprojection "
+                  "position with covariance: docs/best-estimator.md); single flags below add to it")
+      ->default_str("paper");
+  cmd->add_option("--position", flags->position,
+                  "pairwise (the paper's pair midpoints) | rays (O(n) least squares, covariance) | reprojection "
+                  "(Ceres, pose covariance propagated)");
+  cmd->add_flag("--disambiguate", flags->disambiguate, "Choose between IPPE's two poses by continuity over the flight");
+  cmd->add_flag("--refine-pose", flags->refine_pose, "Refine each ground-code pose with Ceres (raw pixels, Huber loss)");
   cmd->add_option("--jobs", flags->jobs, "Worker threads, 0 = all cores (output does not depend on it)")->default_val(0);
   cmd->add_flag("--quiet", flags->quiet, "No progress line");
-  cmd->callback([flags, &action] { action = [flags] { return RunEstimate(*flags); }; });
+  cmd->callback([flags, keypoints, &action] {
+    flags->keypoints_given = keypoints->count() > 0;
+    action = [flags] { return RunEstimate(*flags); };
+  });
 }
 
 }  // namespace yardstick

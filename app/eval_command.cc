@@ -8,12 +8,14 @@
 #include "core/error.h"
 #include "core/json_io.h"
 #include "core/atomic_write.h"
+#include "core/pose.h"
 #include "estimator/detections_io.h"
 #include "estimator/estimate_io.h"
 #include "estimator/frame_sources.h"
 #include "estimator/front_half.h"
 #include "estimator/segmenter.h"
 #include "eval/ablation.h"
+#include "eval/report_plots.h"
 #include "eval/run_truth.h"
 #include "eval/score.h"
 #include "eval/segmentation_metrics.h"
@@ -86,11 +88,14 @@ int RunAblationCommand(AblationFlags& flags) {
   CheckOutputDirectory(flags.out, flags.overwrite, "--out");
   // Read and check every run before the long work starts.
   std::vector<AblationRun> runs;
+  std::vector<std::vector<TumPose>> trajectories;  // for trajectory.png; empty when the run has none
   std::vector<std::unique_ptr<FrameSource>> sources;
   for (const std::string& run_dir : flags.runs) {
     AblationRun run;
     run.run_dir = run_dir;
     run.truth = ReadRunTruth(run_dir);
+    const std::filesystem::path groundtruth = std::filesystem::path(run_dir) / "groundtruth.txt";
+    trajectories.push_back(std::filesystem::exists(groundtruth) ? ReadTumFile(groundtruth) : std::vector<TumPose>{});
     sources.push_back(OpenRunFolderFrames(run_dir));
     runs.push_back(std::move(run));
   }
@@ -108,14 +113,22 @@ int RunAblationCommand(AblationFlags& flags) {
     WriteDetectionsFile(staged.staging() / ("detections_" + std::to_string(i) + ".jsonl"), runs[i].header, runs[i].frames);
   }
   const std::vector<AblationCell> cells = RunAblation(runs, flags.options);
+  const std::vector<BeyondPaperRow> beyond = RunBeyondPaperAblation(runs, flags.options);  // docs/best-estimator.md
   const std::vector<std::string> findings = AblationFindings(cells);
-  const std::string markdown = AblationMarkdown(cells, findings, runs);
+  const std::string markdown = AblationMarkdown(cells, findings, runs, beyond);
   WriteFileAtomic(staged.staging() / "ablation.md", markdown);
-  WriteFileAtomic(staged.staging() / "ablation.csv", AblationCsv(cells));
-  WriteJsonAtomic(staged.staging() / "ablation.json", AblationJson(cells, findings, runs));
+  WriteFileAtomic(staged.staging() / "ablation.csv", AblationCsv(cells, beyond));
+  WriteJsonAtomic(staged.staging() / "ablation.json", AblationJson(cells, findings, runs, beyond));
+  std::string plot_names;
+  for (const ReportPlot& plot : AblationPlots(runs, trajectories, cells, flags.options)) {
+    WriteFileAtomic(staged.staging() / plot.file_name,
+                    std::string_view(reinterpret_cast<const char*>(plot.png.data()), plot.png.size()));
+    plot_names += ", " + plot.file_name;
+  }
   staged.Commit();
   std::fputs(markdown.c_str(), stdout);
-  std::printf("\nreport: %s (ablation.md, ablation.csv, ablation.json, detections_*.jsonl)\n", flags.out.c_str());
+  std::printf("\nreport: %s (ablation.md, ablation.csv, ablation.json%s, detections_*.jsonl)\n", flags.out.c_str(),
+              plot_names.c_str());
   return kExitOk;
 }
 
@@ -174,7 +187,7 @@ void RegisterEvalCommand(CLI::App& app, CommandAction& action) {
       "ablation", "The paper's Table 2: Base, Proposed, w/o DBSCAN, w/o Correction x quad, data zone, per PnP solver, "
                   "from one detection pass per run, scored against ground truth");
   ablation->add_option("--run", ablation_flags->runs, "Run folders (errors are pooled over all)")->required()->expected(1, -1);
-  ablation->add_option("--out", ablation_flags->out, "Report folder: ablation.md, ablation.csv, ablation.json")->required();
+  ablation->add_option("--out", ablation_flags->out, "Report folder: ablation.md, ablation.csv, ablation.json, PNG plots")->required();
   ablation->add_option("--pnp", ablation_flags->pnp, "Comma-separated PnP solvers")->default_str("epnp,ippe");
   ablation->add_option("--segmenter", ablation_flags->segmenter, "classical | oracle")->default_str("classical");
   ablation->add_option("--dbscan-eps", ablation_flags->options.dbscan_eps, "DBSCAN radius, metres")->default_val(0.2);

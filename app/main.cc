@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   RegisterEstimateCommand(app, action);
   RegisterEvalCommand(app, action);
   RegisterCheckCommand(app, action);
+  RegisterTrainCommand(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -19,6 +19,7 @@
 #include "estimator/segmenter.h"
 #include "eval/score.h"
 #include "eval/sweep_config.h"
+#include "eval/report_plots.h"
 #include "eval/sweep_results.h"
 #include "renderer/frame_renderer.h"
 #include "renderer/render_pipeline.h"
@@ -66,31 +67,54 @@ std::vector<Json> RunTrial(const SweepConfig& config, const TrialSpec& trial, in
   Json params = Json::object();
   for (const auto& [key, value] : trial.assignment) params[key] = value;
   std::vector<Json> rows;
-  for (const KeypointSet keypoints : config.keypoints) {
-    for (const PnpMethod pnp : config.pnp) {
+  // One row per estimator setting: the paper's method per keypoint set x solver, and the
+  // bench's best method (docs/best-estimator.md) once, with its covariance coverage.
+  std::vector<std::pair<std::string, EstimatorOptions>> settings;
+  for (const std::string& method : config.methods) {
+    if (method == "paper") {
+      for (const KeypointSet keypoints : config.keypoints) {
+        for (const PnpMethod pnp : config.pnp) {
+          EstimatorOptions options;
+          options.keypoints = keypoints;
+          options.pnp = pnp;
+          settings.emplace_back(method, options);
+        }
+      }
+    } else {
       EstimatorOptions options;
-      options.keypoints = keypoints;
-      options.pnp = pnp;
-      options.num_threads = 1;
-      const EstimateResult result = EstimatePositions(header, frames, options);
-      const ScoreReport report = ScoreEstimate(truth, ToEstimatedPositions(result.inventory));
-      rows.push_back({{"trial", trial.index},
-                      {"trials_total", config.trials()},
-                      {"cell", trial.cell},
-                      {"repeat", trial.repeat},
-                      {"params", params},
-                      {"seed", trial.seed},
-                      {"keypoints", std::string(ToString(keypoints))},
-                      {"pnp", std::string(ToString(pnp))},
-                      {"frames", static_cast<int>(frames.size())},
-                      {"frames_with_pose", result.frames_with_pose},
-                      {"codes", static_cast<int>(report.codes.size())},
-                      {"located", report.errors.count},
-                      {"mean_m", report.errors.mean},
-                      {"sd_m", report.errors.sd},
-                      {"median_m", report.errors.median},
-                      {"max_m", report.errors.max}});
+      ApplyMethodPreset(method, options);
+      settings.emplace_back(method, options);
     }
+  }
+  for (auto& [method, options] : settings) {
+    options.num_threads = 1;
+    const EstimateResult result = EstimatePositions(header, frames, options);
+    const ScoreReport report = ScoreEstimate(truth, ToEstimatedPositions(result.inventory));
+    int with_covariance = 0, inside_95 = 0;
+    for (const CodeScore& code : report.codes) {
+      if (!code.mahalanobis2) continue;
+      ++with_covariance;
+      inside_95 += *code.mahalanobis2 <= kChiSquare3Dof95;
+    }
+    rows.push_back({{"trial", trial.index},
+                    {"trials_total", config.trials()},
+                    {"cell", trial.cell},
+                    {"repeat", trial.repeat},
+                    {"params", params},
+                    {"seed", trial.seed},
+                    {"method", method},
+                    {"keypoints", std::string(ToString(options.keypoints))},
+                    {"pnp", std::string(ToString(options.pnp))},
+                    {"frames", static_cast<int>(frames.size())},
+                    {"frames_with_pose", result.frames_with_pose},
+                    {"codes", static_cast<int>(report.codes.size())},
+                    {"located", report.errors.count},
+                    {"with_covariance", with_covariance},
+                    {"inside_95", inside_95},
+                    {"mean_m", report.errors.mean},
+                    {"sd_m", report.errors.sd},
+                    {"median_m", report.errors.median},
+                    {"max_m", report.errors.max}});
   }
   return rows;
 }
@@ -146,6 +170,12 @@ int RunMerge(const SweepFlags& flags) {
   for (const Json& row : merged.rows) results += row.dump() + "\n";
   WriteFileAtomic(fs::path(flags.merge_dir) / "results.jsonl", results);
   WriteJsonAtomic(fs::path(flags.merge_dir) / "summary.json", merged.summary);
+  std::string plot_names;
+  for (const ReportPlot& plot : SweepPlots(merged)) {
+    WriteFileAtomic(fs::path(flags.merge_dir) / plot.file_name,
+                    std::string_view(reinterpret_cast<const char*>(plot.png.data()), plot.png.size()));
+    plot_names += ", " + plot.file_name;
+  }
   std::printf("%-6s %-40s %-9s %-6s %7s %10s %10s %22s\n", "cell", "params", "keypoints", "pnp", "trials", "located", "mean (m)", "95% CI (m)");
   for (const Json& cell : merged.summary["cells"]) {
     std::printf("%-6d %-40s %-9s %-6s %7d %9.1f%% %10.4f   [%.4f, %.4f]\n", cell["cell"].get<int>(), cell["params"].dump().c_str(),
@@ -153,7 +183,8 @@ int RunMerge(const SweepFlags& flags) {
                 100.0 * cell["located_fraction"].get<double>(), cell["mean_of_mean_error_m"].get<double>(),
                 cell["ci95_m"][0].get<double>(), cell["ci95_m"][1].get<double>());
   }
-  std::printf("merged %zu rows -> %s/results.jsonl, summary.json\n", merged.rows.size(), flags.merge_dir.c_str());
+  std::printf("merged %zu rows -> %s/results.jsonl, summary.json%s\n", merged.rows.size(), flags.merge_dir.c_str(),
+              plot_names.c_str());
   return kExitOk;
 }
 
@@ -168,7 +199,7 @@ void RegisterSweepCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("--shard", flags->shard, "Run slice K of N (trials with index % N == K-1), e.g. for a Slurm array")->default_str("1/1");
   cmd->add_option("--jobs", flags->jobs, "Worker threads for detection, 0 = all cores")->default_val(0);
   cmd->add_flag("--quiet", flags->quiet, "No progress line");
-  CLI::App* merge = cmd->add_subcommand("merge", "Combine the shards of a sweep folder: results.jsonl and summary.json");
+  CLI::App* merge = cmd->add_subcommand("merge", "Combine the shards of a sweep folder: results.jsonl, summary.json, plot_<parameter>.png");
   merge->add_option("dir", flags->merge_dir, "Sweep folder")->required();
   cmd->callback([flags, cmd, merge, &action] {
     if (merge->parsed()) {

@@ -1,14 +1,20 @@
 #include "estimator/code_reader.h"
 
 #include <cmath>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <unordered_map>
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/error.h"
 #include "core/marker_geometry.h"
 #include "core/qr_decode.h"
 #include "core/qr_rectify.h"
 #include "core/qr_symbol.h"
+#include "estimator/pattern_points.h"
 
 namespace yardstick {
 namespace {
@@ -96,15 +102,39 @@ cv::Point2d RefinePoint(const cv::Mat& gray, const cv::Matx33d& image_from_sheet
   return Apply(image_from_sheet, refined_sheet);
 }
 
+// The payload re-encoded, or null when it does not encode at version 3-H (not one of ours:
+// the locator then reads the data modules from the image). Encoding tries all eight masks
+// (0.15 ms, half the locator's cost), and the same codes are read frame after frame, so
+// symbols are kept; the cache is emptied when it grows past a few thousand payloads.
+std::shared_ptr<const QrSymbol> EncodedSymbol(const std::string& payload) {
+  static std::mutex mutex;
+  static std::unordered_map<std::string, std::shared_ptr<const QrSymbol>> cache;
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (const auto it = cache.find(payload); it != cache.end()) return it->second;
+  }
+  std::shared_ptr<const QrSymbol> symbol;
+  try {
+    symbol = std::make_shared<const QrSymbol>(EncodeQrSymbol(payload));
+  } catch (const InputError&) {
+  }
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (cache.size() >= 4096) cache.clear();
+  cache.emplace(payload, symbol);
+  return symbol;
+}
+
 }  // namespace
 
-std::optional<CodeDetection> ReadCode(const cv::Mat& gray, const ImageQuad& quad) {
+void CodeReaderOptions::Check() const { pattern_points.Check(); }
+
+std::optional<CodeDetection> ReadCode(const cv::Mat& gray, const ImageQuad& quad, const CodeReaderOptions& options) {
   std::array<Eigen::Vector2d, 4> corners;
   for (int i = 0; i < 4; ++i) corners[i] = Eigen::Vector2d(quad[i].x, quad[i].y);
   const cv::Mat crop = RectifySymbol(gray, corners, kDecodePpm, kQuietZoneModules);
-  QrDecodeOptions options;
-  options.max_symbols = 1;
-  const std::vector<DecodedQr> decoded = DecodeQrCodes(crop, options);
+  QrDecodeOptions decode_options;
+  decode_options.max_symbols = 1;
+  const std::vector<DecodedQr> decoded = DecodeQrCodes(crop, decode_options);
   if (decoded.size() != 1 || decoded[0].modules != kQrModules) return std::nullopt;
 
   // Which quad vertex is the symbol's top-left: the crop corner nearest ZXing's.
@@ -150,6 +180,14 @@ std::optional<CodeDetection> ReadCode(const cv::Mat& gray, const ImageQuad& quad
   }
   const cv::Point2d centre = Apply(image_from_sheet, cv::Point2d(kQrModules / 2.0, kQrModules / 2.0));
   detection.centre = Eigen::Vector2d(centre.x, centre.y);
+  if (options.locate_pattern_points) {
+    Eigen::Matrix3d h;
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) h(r, c) = image_from_sheet(r, c);
+    }
+    const std::shared_ptr<const QrSymbol> symbol = EncodedSymbol(detection.payload);
+    detection.pattern_points = LocatePatternPoints(gray, h, options.pattern_points, symbol.get());
+  }
   return detection;
 }
 

@@ -5,6 +5,7 @@
 #include <opencv2/core.hpp>
 
 #include "estimator/detection.h"
+#include "estimator/pattern_points.h"
 #include "estimator/quad_fit.h"
 
 namespace yardstick {
@@ -14,7 +15,14 @@ namespace yardstick {
 // the alignment centre) to sub-pixel accuracy: predicted through the module grid, refined by
 // template matching in a locally rectified patch, then re-predicted through the homography
 // of the refined points. The centre is the symbol centre through that homography.
+// With `locate_pattern_points`, that homography also predicts the corners of the function
+// patterns, which LocatePatternPoints refines (estimator/pattern_points.h).
 // Returns nothing when the quad does not decode as a 29-module symbol.
-std::optional<CodeDetection> ReadCode(const cv::Mat& gray, const ImageQuad& quad);
+struct CodeReaderOptions {
+  bool locate_pattern_points = true;
+  PatternPointOptions pattern_points;
+  void Check() const;
+};
+std::optional<CodeDetection> ReadCode(const cv::Mat& gray, const ImageQuad& quad, const CodeReaderOptions& options = {});
 
 }  // namespace yardstick

@@ -13,6 +13,14 @@
 
 namespace yardstick {
 
+// A point of the symbol's function patterns: `module` in module coordinates (module (c, r) has
+// its centre at (c, r); its corners lie at half-integers), `pixel` where it was found (raw image
+// pixels). Its marker-frame position is ((c - 14) s, (14 - r) s, 0), s = side / 29 (DESIGN.md §3).
+struct PatternPoint {
+  Eigen::Vector2d module = Eigen::Vector2d::Zero();
+  Eigen::Vector2d pixel = Eigen::Vector2d::Zero();
+};
+
 // One decoded code in one frame. All points are raw image pixels (distorted, as detected),
 // OpenCV convention.
 struct CodeDetection {
@@ -24,6 +32,9 @@ struct CodeDetection {
   std::array<Eigen::Vector2d, 4> datazone = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(),
                                              Eigen::Vector2d::Zero()};
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // symbol centre through the homography
+  // Further points of the function patterns (finders, timing, alignment) located in the image,
+  // for PnP with more than four correspondences. Empty when the reader did not locate them.
+  std::vector<PatternPoint> pattern_points;
 };
 
 struct FrameDetections {

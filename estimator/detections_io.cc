@@ -6,6 +6,7 @@
 
 #include "core/atomic_write.h"
 #include "core/error.h"
+#include "core/qr_symbol.h"
 
 namespace yardstick {
 namespace {
@@ -22,6 +23,20 @@ Json PointsToJson(const std::array<Eigen::Vector2d, 4>& points, const char* fiel
   for (const Eigen::Vector2d& p : points) out.push_back(PointToJson(p, field));
   return out;
 }
+
+// [[c, r, x, y], ...]: module coordinates, then the pixel.
+Json PatternPointsToJson(const std::vector<PatternPoint>& points) {
+  Json out = Json::array();
+  for (const PatternPoint& p : points) {
+    out.push_back(Json::array({Finite(p.module.x(), "pattern_points"), Finite(p.module.y(), "pattern_points"),
+                               Finite(p.pixel.x(), "pattern_points"), Finite(p.pixel.y(), "pattern_points")}));
+  }
+  return out;
+}
+
+// Module coordinates of a pattern point lie on the symbol or its quiet zone.
+constexpr double kMinModuleCoordinate = -kQuietZoneModules - 0.5;
+constexpr double kMaxModuleCoordinate = kQrModules + kQuietZoneModules - 0.5;
 
 // Field access that names the place of a malformed entry.
 class Reader {
@@ -62,6 +77,26 @@ class Reader {
     for (int i = 0; i < 4; ++i) out[i] = Point(v[i], field + "[" + std::to_string(i) + "]");
     return out;
   }
+  std::vector<PatternPoint> PatternPoints(const Json& v, const std::string& field) const {
+    if (!v.is_array()) Fail(field, "is not an array of [c, r, x, y]");
+    std::vector<PatternPoint> out;
+    out.reserve(v.size());
+    for (size_t i = 0; i < v.size(); ++i) {
+      const std::string item = field + "[" + std::to_string(i) + "]";
+      const Json& e = v[i];
+      if (!e.is_array() || e.size() != 4) Fail(item, "is not a [c, r, x, y] quadruple");
+      PatternPoint p;
+      p.module = {Number(e[0], item + "[0]"), Number(e[1], item + "[1]")};
+      for (int k = 0; k < 2; ++k) {
+        if (p.module[k] < kMinModuleCoordinate || p.module[k] > kMaxModuleCoordinate) {
+          Fail(item + "[" + std::to_string(k) + "]", "= " + std::to_string(p.module[k]) + " is not a module coordinate of the symbol or its quiet zone");
+        }
+      }
+      p.pixel = {Number(e[2], item + "[2]"), Number(e[3], item + "[3]")};
+      out.push_back(p);
+    }
+    return out;
+  }
   static std::string Join(const std::string& path, const std::string& name) { return path.empty() ? name : path + "." + name; }
 
  private:
@@ -98,6 +133,7 @@ Json FrameDetectionsToJson(const FrameDetections& frame) {
     c["quad"] = PointsToJson(code.quad, "quad");
     c["datazone"] = PointsToJson(code.datazone, "datazone");
     c["centre"] = PointToJson(code.centre, "centre");
+    c["pattern_points"] = PatternPointsToJson(code.pattern_points);
     codes.push_back(std::move(c));
   }
   Json out = Json::object();
@@ -160,6 +196,10 @@ FrameDetections FrameDetectionsFromJson(const Json& json, const std::string& whe
     code.quad = r.Points4(r.Field(c, "quad", path), path + ".quad");
     code.datazone = r.Points4(r.Field(c, "datazone", path), path + ".datazone");
     code.centre = r.Point(r.Field(c, "centre", path), path + ".centre");
+    // Optional: files written before pattern points existed have none.
+    if (const auto it = c.find("pattern_points"); it != c.end()) {
+      code.pattern_points = r.PatternPoints(*it, path + ".pattern_points");
+    }
     frame.codes.push_back(std::move(code));
   }
   return frame;

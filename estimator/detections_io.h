@@ -4,6 +4,8 @@
 // lines. Line 1 is the header (camera, source, segmenter), then one line per frame with its
 // decoded codes in raw image pixels. Doubles are written as the shortest text that reads back
 // to the same value, so the back half gives the same estimate.json from the file as from memory.
+// Each code's pattern points are `"pattern_points": [[c, r, x, y], ...]` (module coordinates,
+// then pixels); a file without the key reads as codes without pattern points.
 
 #include <filesystem>
 #include <string>

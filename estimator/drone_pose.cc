@@ -18,6 +18,28 @@ double QuadArea(const std::array<Eigen::Vector2d, 4>& quad) {
 
 namespace {
 
+// Pattern points are many but some are off (a timing module read one module over, blur at a
+// small scale): a pose from the data zone alone gates them, and only those within
+// kPatternGatePx of its projection (the data zone always stays) go into PnP.
+constexpr double kPatternGatePx = 2.0;
+
+Correspondences GatePatternPoints(const Correspondences& all, const CameraModel& camera, PnpMethod method) {
+  // Entries 0-3 are the data zone (KeypointCorrespondences' order: data zone, patterns).
+  const std::vector<Eigen::Vector3d> object(all.object.begin(), all.object.begin() + 4);
+  const std::vector<Eigen::Vector2d> image(all.image.begin(), all.image.begin() + 4);
+  const PnpResult datazone = SolveMarkerPose(object, image, camera, method);
+  if (datazone.status != PnpStatus::kOk) return all;
+  Correspondences kept;
+  for (size_t i = 0; i < all.object.size(); ++i) {
+    const Eigen::Vector3d pc = datazone.T_camera_marker * all.object[i];
+    const bool keep = i < 4 || (pc.z() > 0.0 && (camera.Project(pc) - all.image[i]).norm() <= kPatternGatePx);
+    if (!keep) continue;
+    kept.object.push_back(all.object[i]);
+    kept.image.push_back(all.image[i]);
+  }
+  return kept;
+}
+
 // Non-finite quads (which a reader never lets through) rank last instead of poisoning the sort.
 double SizeKey(const CodeDetection& code) {
   const double area = std::abs(QuadArea(code.quad));
@@ -69,7 +91,7 @@ Pose CameraPoseInWorld(const Pose& T_world_marker, const Pose& T_camera_marker) 
 }
 
 FramePose EstimateFramePose(const FrameDetections& frame, const ClassifiedCodes& codes, const CameraModel& camera,
-                            KeypointSet keypoints, PnpMethod method) {
+                            KeypointSet keypoints, PnpMethod method, bool keep_alternative) {
   FramePose pose;
   if (codes.ground.empty()) {
     pose.status = FramePoseStatus::kNoGroundCode;
@@ -79,8 +101,21 @@ FramePose EstimateFramePose(const FrameDetections& frame, const ClassifiedCodes&
   for (const ClassifiedCodes::Ground& ground : codes.ground) {
     const CodeDetection& code = frame.codes[ground.code];
     const double side_m = ground.payload.side_mm / 1000.0;
-    const PnpResult pnp =
-        SolveMarkerPose(MarkerKeypoints(keypoints, side_m), DetectionKeypoints(code, keypoints), camera, effective);
+    Correspondences points = KeypointCorrespondences(code, keypoints, side_m);
+    if (keypoints == KeypointSet::kPatterns && points.object.size() > 4) points = GatePatternPoints(points, camera, effective);
+    // The pose is always SolveMarkerPose's, so keeping the alternative never changes it.
+    const PnpResult pnp = SolveMarkerPose(points.object, points.image, camera, effective);
+    PnpResult alternative;
+    alternative.status = PnpStatus::kSolverFailed;
+    if (keep_alternative && pnp.status == PnpStatus::kOk) {
+      const PnpCandidates candidates = SolveMarkerPoseCandidates(points.object, points.image, camera, effective);
+      for (const PnpResult& c : candidates.solutions) {
+        if (RotationAngle(c.T_camera_marker.linear(), pnp.T_camera_marker.linear()) > 1e-6) {
+          alternative = c;
+          break;
+        }
+      }
+    }
     pose.pnp_status = pnp.status;
     if (pnp.status != PnpStatus::kOk) continue;
     const Pose T_world_marker = GroundMarkerPose(ground.payload);
@@ -98,10 +133,30 @@ FramePose EstimateFramePose(const FrameDetections& frame, const ClassifiedCodes&
     pose.T_world_camera = T_world_camera;
     pose.drone_position = position;
     pose.rms_reprojection_px = pnp.rms_reprojection_px;
+    pose.T_world_marker = T_world_marker;
+    pose.correspondences = static_cast<int>(points.object.size());
+    if (alternative.status == PnpStatus::kOk) {
+      const Pose T_world_camera_alternative = CameraPoseInWorld(T_world_marker, alternative.T_camera_marker);
+      if (T_world_camera_alternative.matrix().allFinite()) {
+        pose.has_alternative = true;
+        pose.T_camera_marker_alternative = alternative.T_camera_marker;
+        pose.T_world_camera_alternative = T_world_camera_alternative;
+        pose.rms_alternative_px = alternative.rms_reprojection_px;
+      }
+    }
     return pose;
   }
   pose.status = FramePoseStatus::kPnpFailed;
   return pose;
+}
+
+void SwapWithAlternative(FramePose& pose) {
+  if (!pose.has_alternative) return;
+  std::swap(pose.T_camera_marker, pose.T_camera_marker_alternative);
+  std::swap(pose.T_world_camera, pose.T_world_camera_alternative);
+  std::swap(pose.rms_reprojection_px, pose.rms_alternative_px);
+  pose.drone_position = pose.T_world_camera.translation();
+  pose.alternative_chosen = !pose.alternative_chosen;
 }
 
 }  // namespace yardstick

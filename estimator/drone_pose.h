@@ -15,6 +15,7 @@
 #include "core/pose.h"
 #include "estimator/detection.h"
 #include "estimator/pnp.h"
+#include "estimator/pose_refinement.h"
 
 namespace yardstick {
 
@@ -59,6 +60,18 @@ struct FramePose {
   Pose T_world_camera = Pose::Identity();   // valid when kOk
   Eigen::Vector3d drone_position = Eigen::Vector3d::Zero();  // world, valid when kOk
   double rms_reprojection_px = 0.0;
+  Pose T_world_marker = Pose::Identity();   // the ground code's pose (from its payload), when kOk
+  int correspondences = 0;                  // PnP points used
+  // IPPE's other solution for the same ground code (EstimateFramePose with keep_alternative).
+  bool has_alternative = false;
+  Pose T_camera_marker_alternative = Pose::Identity();
+  Pose T_world_camera_alternative = Pose::Identity();
+  double rms_alternative_px = 0.0;
+  bool alternative_chosen = false;  // disambiguation swapped the two (the alternative was IPPE's best)
+  bool refined = false;             // Ceres refined T_camera_marker
+  // Covariance of T_camera_marker (pose_refinement.h convention), when has_covariance.
+  bool has_covariance = false;
+  Matrix6d covariance = Matrix6d::Zero();
 };
 
 // T_world_camera = T_world_marker * T_camera_marker^-1.
@@ -68,7 +81,11 @@ Pose CameraPoseInWorld(const Pose& T_world_marker, const Pose& T_camera_marker);
 // image is used (it has the most pixels per metre, so the best-conditioned pose); when its PnP
 // fails, the next largest, and so on. The choice depends on the detections alone, so it is
 // deterministic.
+// With keep_alternative, IPPE's second solution is kept too (for pose_ambiguity.h).
 FramePose EstimateFramePose(const FrameDetections& frame, const ClassifiedCodes& codes, const CameraModel& camera,
-                            KeypointSet keypoints, PnpMethod method);
+                            KeypointSet keypoints, PnpMethod method, bool keep_alternative = false);
+
+// Swaps the chosen pose and the alternative (all derived fields follow).
+void SwapWithAlternative(FramePose& pose);
 
 }  // namespace yardstick

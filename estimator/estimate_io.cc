@@ -36,6 +36,9 @@ Json EstimateToJson(const DetectionsHeader& header, const EstimatorOptions& opti
   variant["dbscan_min_pts"] = options.dbscan_min_pts;
   variant["min_sin_angle"] = Finite(options.min_sin_angle, "min_sin_angle");
   variant["min_baseline_m"] = Finite(options.min_baseline_m, "min_baseline_m");
+  variant["position"] = ToString(options.position);
+  variant["disambiguate_pose"] = options.disambiguate_pose;
+  variant["refine_pose"] = options.refine_pose;
 
   int estimated = 0;
   for (const InventoryEstimate& e : result.inventory) estimated += e.status == InventoryStatus::kOk;
@@ -46,6 +49,11 @@ Json EstimateToJson(const DetectionsHeader& header, const EstimatorOptions& opti
   summary["duplicate_detections"] = result.duplicate_detections;
   summary["inventory_codes"] = result.inventory.size();
   summary["estimated"] = estimated;
+  if (options.disambiguate_pose) {
+    summary["frames_with_alternative"] = result.frames_with_alternative;
+    summary["alternatives_chosen"] = result.alternatives_chosen;
+  }
+  if (result.pose_sigma_px > 0.0) summary["pose_sigma_px"] = Finite(result.pose_sigma_px, "pose_sigma_px");
 
   Json frames = Json::array();
   for (const FrameEstimate& f : result.frames) {
@@ -56,6 +64,11 @@ Json EstimateToJson(const DetectionsHeader& header, const EstimatorOptions& opti
       frame["ground"] = f.pose.ground_payload;
       frame["T_world_camera"] = FinitePose(f.pose.T_world_camera, "T_world_camera");
       frame["reprojection_rms_px"] = Finite(f.pose.rms_reprojection_px, "reprojection_rms_px");
+      if (f.pose.has_alternative) {
+        frame["T_world_camera_alternative"] = FinitePose(f.pose.T_world_camera_alternative, "T_world_camera_alternative");
+        frame["reprojection_rms_alternative_px"] = Finite(f.pose.rms_alternative_px, "reprojection_rms_alternative_px");
+        frame["alternative_chosen"] = f.pose.alternative_chosen;
+      }
     } else if (f.pose.status == FramePoseStatus::kPnpFailed) {
       frame["pnp_status"] = ToString(f.pose.pnp_status);
     }
@@ -79,6 +92,13 @@ Json EstimateToJson(const DetectionsHeader& header, const EstimatorOptions& opti
     item["item"] = e.item;
     item["status"] = ToString(e.status);
     if (e.status == InventoryStatus::kOk) item["position"] = Vector(e.position, "position");
+    if (e.status == InventoryStatus::kOk && e.has_covariance) {
+      Json cov = Json::array();
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) cov.push_back(Finite(e.covariance(r, c), "covariance_m2"));
+      }
+      item["covariance_m2"] = std::move(cov);
+    }
     item["frames_seen"] = e.frames_seen;
     item["frames_counted"] = e.frames_counted;
     item["frames_used"] = e.frames_used;
@@ -104,6 +124,8 @@ Json TimingsToJson(const EstimateTimings& timings) {
   out["pose_ms"] = timings.pose_ms;
   out["dbscan_ms"] = timings.dbscan_ms;
   out["triangulation_ms"] = timings.triangulation_ms;
+  out["disambiguation_ms"] = timings.disambiguation_ms;
+  out["refinement_ms"] = timings.refinement_ms;
   out["back_half_ms"] = timings.total_ms;
   return out;
 }
@@ -149,6 +171,20 @@ std::vector<EstimatedPosition> ReadEstimatedPositions(const std::filesystem::pat
         throw InputError(where + ": field '" + field + ".position' is not an [x, y, z] array");
       }
       p.position = Eigen::Vector3d(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
+      if (e.contains("covariance_m2")) {
+        const Json& c = e["covariance_m2"];
+        bool ok = c.is_array() && c.size() == 9;
+        for (size_t k = 0; ok && k < 9; ++k) ok = c[k].is_number();
+        if (!ok) throw InputError(where + ": field '" + field + ".covariance_m2' is not a 9-number row-major 3x3 array");
+        for (int r = 0; r < 3; ++r) {
+          for (int col = 0; col < 3; ++col) p.covariance(r, col) = c[3 * r + col].get<double>();
+        }
+        if (!p.covariance.allFinite() || (p.covariance - p.covariance.transpose()).cwiseAbs().maxCoeff() >
+                                             1e-9 * p.covariance.cwiseAbs().maxCoeff()) {
+          throw InputError(where + ": field '" + field + ".covariance_m2' is not a finite symmetric matrix");
+        }
+        p.has_covariance = true;
+      }
     }
     if (e.contains("frames_used") && e["frames_used"].is_number_integer()) p.frames_used = e["frames_used"].get<int>();
     if (e.contains("pairs_used") && e["pairs_used"].is_number_integer()) p.pairs_used = e["pairs_used"].get<int64_t>();

@@ -36,6 +36,9 @@ struct EstimatedPosition {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // valid when status == "ok"
   int frames_used = 0;
   int64_t pairs_used = 0;
+  // `covariance_m2` (3x3 row-major, world frame, m^2) when the method gives one.
+  bool has_covariance = false;
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
 };
 // Throws InputError naming the file and field.
 std::vector<EstimatedPosition> ReadEstimatedPositions(const std::filesystem::path& path);

@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "estimator/classical_segmenter.h"
+#include "estimator/onnx_segmenter.h"
 
 namespace fs = std::filesystem;
 
@@ -33,9 +34,7 @@ std::unique_ptr<Segmenter> MakeSegmenter(const std::string& spec, const fs::path
     if (run_dir.empty()) throw InputError("--segmenter oracle needs --run (it reads the run folder's instance masks)");
     return std::make_unique<OracleSegmenter>(run_dir);
   }
-  if (spec.rfind("onnx:", 0) == 0 || spec.rfind("model:", 0) == 0) {
-    throw InputError("--segmenter " + spec + ": learned segmenters are not in this build yet; use classical or oracle");
-  }
+  if (spec.rfind("onnx:", 0) == 0 || spec.rfind("model:", 0) == 0) return MakeLearnedSegmenter(spec);
   throw InputError("--segmenter '" + spec + "': expected classical, oracle, onnx:FILE or model:FILE");
 }
 

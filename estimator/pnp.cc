@@ -1,5 +1,6 @@
 #include "estimator/pnp.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -16,6 +17,7 @@ std::string_view ToString(KeypointSet keypoints) {
   switch (keypoints) {
     case KeypointSet::kQuad: return "quad";
     case KeypointSet::kDataZone: return "datazone";
+    case KeypointSet::kPatterns: return "patterns";
   }
   return "?";
 }
@@ -45,7 +47,8 @@ std::string_view ToString(PnpStatus status) {
 KeypointSet ParseKeypointSet(std::string_view text) {
   if (text == "quad") return KeypointSet::kQuad;
   if (text == "datazone") return KeypointSet::kDataZone;
-  throw InputError("--keypoints: '" + std::string(text) + "' is not one of quad, datazone");
+  if (text == "patterns") return KeypointSet::kPatterns;
+  throw InputError("--keypoints: '" + std::string(text) + "' is not one of quad, datazone, patterns");
 }
 
 PnpMethod ParsePnpMethod(std::string_view text) {
@@ -67,6 +70,28 @@ std::array<Eigen::Vector3d, 4> MarkerKeypoints(KeypointSet keypoints, double sid
 
 const std::array<Eigen::Vector2d, 4>& DetectionKeypoints(const CodeDetection& code, KeypointSet keypoints) {
   return keypoints == KeypointSet::kQuad ? code.quad : code.datazone;
+}
+
+Correspondences KeypointCorrespondences(const CodeDetection& code, KeypointSet keypoints, double side_m) {
+  Correspondences c;
+  auto add4 = [&](const std::array<Eigen::Vector3d, 4>& object, const std::array<Eigen::Vector2d, 4>& image) {
+    for (int i = 0; i < 4; ++i) {
+      c.object.push_back(object[i]);
+      c.image.push_back(image[i]);
+    }
+  };
+  if (keypoints != KeypointSet::kPatterns || code.pattern_points.empty()) {
+    add4(MarkerKeypoints(keypoints, side_m), DetectionKeypoints(code, keypoints));
+    return c;
+  }
+  // The quad corners stay out: approxPolyDP's integer, contour-biased corners pulled the
+  // pose (measured: docs/best-estimator.md); the data zone comes first.
+  add4(DataZoneInMarker(side_m), code.datazone);
+  for (const PatternPoint& p : code.pattern_points) {
+    c.object.push_back(ModuleCentreInMarker(side_m, p.module.x(), p.module.y()));
+    c.image.push_back(p.pixel);
+  }
+  return c;
 }
 
 namespace {
@@ -94,21 +119,14 @@ struct Candidate {
   double rms = 0.0;
 };
 
-// One cv::solvePnP call on undistorted pixels; the pose is checked (finite, in front of the
-// camera) and scored by its RMS reprojection error.
-Candidate SolveOnce(const std::vector<cv::Point3d>& object, const std::vector<cv::Point2d>& image,
-                    const cv::Matx33d& K, int flag) {
+// Checks one solution (finite, in front of the camera) and scores it by its RMS reprojection error.
+Candidate Score(const cv::Mat& rvec_in, const cv::Mat& tvec_in, const std::vector<cv::Point3d>& object,
+                const std::vector<cv::Point2d>& image, const cv::Matx33d& K) {
   Candidate c;
+  if (rvec_in.total() != 3 || tvec_in.total() != 3) return c;
   cv::Mat rvec, tvec;
-  try {
-    if (!cv::solvePnP(object, image, K, cv::noArray(), rvec, tvec, false, flag)) return c;
-  } catch (const cv::Exception&) {
-    // Degenerate input (coincident points, a non-square for IPPE_SQUARE) makes OpenCV throw.
-    return c;
-  }
-  if (rvec.total() != 3 || tvec.total() != 3) return c;
-  rvec.convertTo(rvec, CV_64F);
-  tvec.convertTo(tvec, CV_64F);
+  rvec_in.convertTo(rvec, CV_64F);
+  tvec_in.convertTo(tvec, CV_64F);
   if (!AllFinite(rvec) || !AllFinite(tvec)) {
     c.status = PnpStatus::kNonFinite;
     return c;
@@ -139,36 +157,101 @@ Candidate SolveOnce(const std::vector<cv::Point3d>& object, const std::vector<cv
   return c;
 }
 
+// One cv::solvePnP call on undistorted pixels.
+Candidate SolveOnce(const std::vector<cv::Point3d>& object, const std::vector<cv::Point2d>& image,
+                    const cv::Matx33d& K, int flag) {
+  cv::Mat rvec, tvec;
+  try {
+    if (!cv::solvePnP(object, image, K, cv::noArray(), rvec, tvec, false, flag)) return {};
+  } catch (const cv::Exception&) {
+    // Degenerate input (coincident points, a non-square for IPPE_SQUARE) makes OpenCV throw.
+    return {};
+  }
+  return Score(rvec, tvec, object, image, K);
+}
+
 }  // namespace
 
-PnpResult SolveMarkerPose(const std::array<Eigen::Vector3d, 4>& object_points,
-                          const std::array<Eigen::Vector2d, 4>& image_pixels, const CameraModel& camera,
-                          PnpMethod method) {
-  PnpResult result;
-  std::vector<cv::Point3d> object(4);
-  std::vector<cv::Point2d> image(4);
-  for (int i = 0; i < 4; ++i) {
+namespace {
+
+// Undistorted pixels of raw ones (through K again, so solvers keep their usual scale; without
+// distortion the pixels pass through untouched). False on a non-finite point.
+bool PrepareInput(const std::vector<Eigen::Vector3d>& object_points, const std::vector<Eigen::Vector2d>& image_pixels,
+                  const CameraModel& camera, std::vector<cv::Point3d>& object, std::vector<cv::Point2d>& image) {
+  if (object_points.size() != image_pixels.size() || object_points.size() < 4) return false;
+  object.resize(object_points.size());
+  image.resize(object_points.size());
+  for (size_t i = 0; i < object_points.size(); ++i) {
     const Eigen::Vector3d& p = object_points[i];
     const Eigen::Vector2d& q = image_pixels[i];
-    if (!p.allFinite() || !q.allFinite()) {
-      result.status = PnpStatus::kInvalidInput;
-      return result;
-    }
+    if (!p.allFinite() || !q.allFinite()) return false;
     object[i] = cv::Point3d(p.x(), p.y(), p.z());
     if (camera.HasDistortion()) {
-      // Undo distortion on the points, not on frames; back to pixels through K so the solvers
-      // keep their usual scale (without distortion the pixels pass through untouched).
       const Eigen::Vector2d n = camera.Undistort(Eigen::Vector2d((q.x() - camera.cx) / camera.fx,
                                                                  (q.y() - camera.cy) / camera.fy));
       image[i] = cv::Point2d(camera.fx * n.x() + camera.cx, camera.fy * n.y() + camera.cy);
     } else {
       image[i] = cv::Point2d(q.x(), q.y());
     }
-    if (!std::isfinite(image[i].x) || !std::isfinite(image[i].y)) {
-      result.status = PnpStatus::kInvalidInput;
-      return result;
-    }
+    if (!std::isfinite(image[i].x) || !std::isfinite(image[i].y)) return false;
   }
+  return true;
+}
+
+// The marker frame turned by pi about x, (x, y, z) -> (x, -y, -z), and reversed point order
+// (which keeps a turned square in IPPE_SQUARE's corner order).
+void Turn(const std::vector<cv::Point3d>& object, const std::vector<cv::Point2d>& image,
+          std::vector<cv::Point3d>& turned_object, std::vector<cv::Point2d>& turned_image) {
+  const size_t n = object.size();
+  turned_object.resize(n);
+  turned_image.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const cv::Point3d& p = object[n - 1 - i];
+    turned_object[i] = cv::Point3d(p.x, -p.y, -p.z);
+    turned_image[i] = image[n - 1 - i];
+  }
+}
+
+const Eigen::Matrix3d kTurn = Eigen::Vector3d(1, -1, -1).asDiagonal();
+
+// cv::solvePnPGeneric: every solution the solver reports (IPPE: two), scored.
+std::vector<Candidate> SolveAll(const std::vector<cv::Point3d>& object, const std::vector<cv::Point2d>& image,
+                                const cv::Matx33d& K, int flag) {
+  std::vector<Candidate> out;
+  std::vector<cv::Mat> rvecs, tvecs;
+  try {
+    cv::solvePnPGeneric(object, image, K, cv::noArray(), rvecs, tvecs, false,
+                        static_cast<cv::SolvePnPMethod>(flag));
+  } catch (const cv::Exception&) {
+    return out;
+  }
+  for (size_t i = 0; i < rvecs.size() && i < tvecs.size(); ++i) out.push_back(Score(rvecs[i], tvecs[i], object, image, K));
+  return out;
+}
+
+PnpResult ToResult(const Candidate& c) {
+  PnpResult r;
+  r.status = c.status;
+  if (c.status == PnpStatus::kOk) {
+    r.T_camera_marker = c.T_camera_marker;
+    r.rms_reprojection_px = c.rms;
+  }
+  return r;
+}
+
+}  // namespace
+
+PnpResult SolveMarkerPose(const std::vector<Eigen::Vector3d>& object_points,
+                          const std::vector<Eigen::Vector2d>& image_pixels, const CameraModel& camera,
+                          PnpMethod method) {
+  PnpResult result;
+  std::vector<cv::Point3d> object;
+  std::vector<cv::Point2d> image;
+  if (!PrepareInput(object_points, image_pixels, camera, object, image)) {
+    result.status = PnpStatus::kInvalidInput;
+    return result;
+  }
+  if (method == PnpMethod::kIppeSquare && object.size() != 4) method = PnpMethod::kIppe;
   const cv::Matx33d K(camera.fx, 0, camera.cx, 0, camera.fy, camera.cy, 0, 0, 1);
   Candidate best = SolveOnce(object, image, K, OpenCvFlag(method));
 
@@ -176,29 +259,87 @@ PnpResult SolveMarkerPose(const std::array<Eigen::Vector3d, 4>& object_points,
     // OpenCV 4.6's IPPE turns its rotation matrix into a vector with w / (2 sin w), which is
     // singular at w = pi: a camera straight over the code (a nadir view, any yaw) comes back
     // with a wrong rotation and a reprojection error of many pixels. Solving again in a marker
-    // frame turned by pi about x (x, y, z) -> (x, -y, -z) moves the singularity to other poses;
-    // the candidate that reprojects better wins (the first on a tie). Reversing the point order
-    // keeps the turned square in IPPE_SQUARE's corner order.
-    std::vector<cv::Point3d> turned_object(4);
-    std::vector<cv::Point2d> turned_image(4);
-    for (int i = 0; i < 4; ++i) {
-      const cv::Point3d& p = object[3 - i];
-      turned_object[i] = cv::Point3d(p.x, -p.y, -p.z);
-      turned_image[i] = image[3 - i];
-    }
+    // frame turned by pi about x moves the singularity to other poses; the candidate that
+    // reprojects better wins (the first on a tie).
+    std::vector<cv::Point3d> turned_object;
+    std::vector<cv::Point2d> turned_image;
+    Turn(object, image, turned_object, turned_image);
     Candidate turned = SolveOnce(turned_object, turned_image, K, OpenCvFlag(method));
     if (turned.status == PnpStatus::kOk) {
       // p_camera = R' F p + t with F = diag(1, -1, -1).
-      turned.T_camera_marker.linear() = turned.T_camera_marker.linear() * Eigen::Vector3d(1, -1, -1).asDiagonal();
+      turned.T_camera_marker.linear() = turned.T_camera_marker.linear() * kTurn;
       if (best.status != PnpStatus::kOk || turned.rms < best.rms) best = turned;
     }
   }
-  result.status = best.status;
-  if (best.status == PnpStatus::kOk) {
-    result.T_camera_marker = best.T_camera_marker;
-    result.rms_reprojection_px = best.rms;
+  return ToResult(best);
+}
+
+PnpResult SolveMarkerPose(const std::array<Eigen::Vector3d, 4>& object_points,
+                          const std::array<Eigen::Vector2d, 4>& image_pixels, const CameraModel& camera,
+                          PnpMethod method) {
+  return SolveMarkerPose(std::vector<Eigen::Vector3d>(object_points.begin(), object_points.end()),
+                         std::vector<Eigen::Vector2d>(image_pixels.begin(), image_pixels.end()), camera, method);
+}
+
+double RotationAngle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
+  // atan2 of sin and cos: acos alone loses half the digits near 0.
+  const Eigen::Matrix3d r = a.transpose() * b;
+  const double c = (r.trace() - 1.0) / 2.0;
+  const double s = 0.5 * Eigen::Vector3d(r(2, 1) - r(1, 2), r(0, 2) - r(2, 0), r(1, 0) - r(0, 1)).norm();
+  return std::atan2(s, c);
+}
+
+PnpCandidates SolveMarkerPoseCandidates(const std::vector<Eigen::Vector3d>& object_points,
+                                        const std::vector<Eigen::Vector2d>& image_pixels, const CameraModel& camera,
+                                        PnpMethod method) {
+  PnpCandidates out;
+  if (method != PnpMethod::kIppe && method != PnpMethod::kIppeSquare) {
+    const PnpResult one = SolveMarkerPose(object_points, image_pixels, camera, method);
+    out.status = one.status;
+    if (one.status == PnpStatus::kOk) out.solutions.push_back(one);
+    return out;
   }
-  return result;
+  std::vector<cv::Point3d> object;
+  std::vector<cv::Point2d> image;
+  if (!PrepareInput(object_points, image_pixels, camera, object, image)) {
+    out.status = PnpStatus::kInvalidInput;
+    return out;
+  }
+  if (method == PnpMethod::kIppeSquare && object.size() != 4) method = PnpMethod::kIppe;
+  const cv::Matx33d K(camera.fx, 0, camera.cx, 0, camera.fy, camera.cy, 0, 0, 1);
+  // Both frames (see SolveMarkerPose on the nadir singularity): up to four candidates, of
+  // which two are the good versions of IPPE's two solutions.
+  std::vector<Candidate> all = SolveAll(object, image, K, OpenCvFlag(method));
+  std::vector<cv::Point3d> turned_object;
+  std::vector<cv::Point2d> turned_image;
+  Turn(object, image, turned_object, turned_image);
+  for (Candidate c : SolveAll(turned_object, turned_image, K, OpenCvFlag(method))) {
+    if (c.status == PnpStatus::kOk) c.T_camera_marker.linear() = c.T_camera_marker.linear() * kTurn;
+    all.push_back(c);
+  }
+  PnpStatus last = PnpStatus::kSolverFailed;
+  std::vector<Candidate> ok;
+  for (const Candidate& c : all) {
+    if (c.status == PnpStatus::kOk) {
+      ok.push_back(c);
+    } else {
+      last = c.status;
+    }
+  }
+  if (ok.empty()) {
+    out.status = last;
+    return out;
+  }
+  std::stable_sort(ok.begin(), ok.end(), [](const Candidate& a, const Candidate& b) { return a.rms < b.rms; });
+  out.status = PnpStatus::kOk;
+  out.solutions.push_back(ToResult(ok[0]));
+  for (size_t i = 1; i < ok.size(); ++i) {
+    if (RotationAngle(ok[i].T_camera_marker.linear(), ok[0].T_camera_marker.linear()) > 1e-6) {
+      out.solutions.push_back(ToResult(ok[i]));
+      break;
+    }
+  }
+  return out;
 }
 
 Eigen::Vector3d CameraPositionInMarker(const Pose& T_camera_marker) {

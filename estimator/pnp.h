@@ -6,6 +6,7 @@
 #include <array>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -19,6 +20,10 @@ namespace yardstick {
 enum class KeypointSet {
   kQuad,      // outer symbol corners TL, TR, BR, BL (cyclic)
   kDataZone,  // TL, TR, BL finder centres and the alignment centre (not cyclic)
+  // The code's pattern_points (finders, timing, alignment: dozens of sub-pixel points) plus
+  // the data zone; the data zone alone when pattern_points is empty. The quad corners stay out
+  // (with them the error doubled on a 1080 px flight: docs/best-estimator.md).
+  kPatterns,
 };
 
 // `--pnp`: the cv::solvePnP flag.
@@ -36,9 +41,17 @@ PnpMethod ParsePnpMethod(std::string_view text);
 PnpMethod EffectivePnpMethod(PnpMethod requested, KeypointSet keypoints);
 
 // Marker-frame object points of the keypoints; side_m is the symbol side without quiet zone.
+// kPatterns has no fixed four: it gives the data zone here (see KeypointCorrespondences).
 std::array<Eigen::Vector3d, 4> MarkerKeypoints(KeypointSet keypoints, double side_m);
 // The matching image points of a detection (raw, distorted pixels).
 const std::array<Eigen::Vector2d, 4>& DetectionKeypoints(const CodeDetection& code, KeypointSet keypoints);
+
+// Every correspondence a keypoint set gives for one code: marker-frame points and raw pixels.
+struct Correspondences {
+  std::vector<Eigen::Vector3d> object;
+  std::vector<Eigen::Vector2d> image;
+};
+Correspondences KeypointCorrespondences(const CodeDetection& code, KeypointSet keypoints, double side_m);
 
 enum class PnpStatus {
   kOk,
@@ -62,6 +75,24 @@ struct PnpResult {
 PnpResult SolveMarkerPose(const std::array<Eigen::Vector3d, 4>& object_points,
                           const std::array<Eigen::Vector2d, 4>& image_pixels, const CameraModel& camera,
                           PnpMethod method);
+
+// Any number (>= 4) of coplanar or general object points; same contract as above.
+PnpResult SolveMarkerPose(const std::vector<Eigen::Vector3d>& object_points,
+                          const std::vector<Eigen::Vector2d>& image_pixels, const CameraModel& camera,
+                          PnpMethod method);
+
+// Both solutions of a planar target (IPPE's two, or one for the other solvers), best RMS first.
+// A second solution is only listed when it is a distinct pose (rotation > 1e-6 rad apart).
+struct PnpCandidates {
+  PnpStatus status = PnpStatus::kSolverFailed;  // of the best; kOk when at least one solution
+  std::vector<PnpResult> solutions;             // each kOk, at most 2
+};
+PnpCandidates SolveMarkerPoseCandidates(const std::vector<Eigen::Vector3d>& object_points,
+                                        const std::vector<Eigen::Vector2d>& image_pixels, const CameraModel& camera,
+                                        PnpMethod method);
+
+// Angle of the rotation between two rotation matrices, radians.
+double RotationAngle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b);
 
 // The camera (drone) position in the marker frame: -R^T t.
 Eigen::Vector3d CameraPositionInMarker(const Pose& T_camera_marker);

@@ -6,6 +6,10 @@
 
 #include "core/error.h"
 #include "estimator/dbscan.h"
+#include "estimator/pose_ambiguity.h"
+#include "estimator/pose_refinement.h"
+#include "estimator/ray_least_squares.h"
+#include "estimator/reprojection_position.h"
 #include "estimator/triangulation.h"
 
 namespace yardstick {
@@ -20,6 +24,41 @@ void EstimatorOptions::Check() const {
   triangulation.min_baseline_m = min_baseline_m;
   triangulation.num_threads = num_threads;
   triangulation.Check();
+}
+
+std::string_view ToString(PositionMethod method) {
+  switch (method) {
+    case PositionMethod::kPairwise: return "pairwise";
+    case PositionMethod::kRays: return "rays";
+    case PositionMethod::kReprojection: return "reprojection";
+  }
+  return "?";
+}
+
+PositionMethod ParsePositionMethod(std::string_view text) {
+  for (PositionMethod m : {PositionMethod::kPairwise, PositionMethod::kRays, PositionMethod::kReprojection}) {
+    if (text == ToString(m)) return m;
+  }
+  throw InputError("--position: '" + std::string(text) + "' is not one of pairwise, rays, reprojection");
+}
+
+void ApplyMethodPreset(std::string_view method, EstimatorOptions& options) {
+  if (method == "paper") {
+    options.position = PositionMethod::kPairwise;
+    options.disambiguate_pose = false;
+    options.refine_pose = false;
+    return;
+  }
+  if (method == "best") {
+    options.keypoints = KeypointSet::kPatterns;
+    options.pnp = PnpMethod::kIppe;
+    options.use_dbscan = true;
+    options.position = PositionMethod::kReprojection;
+    options.disambiguate_pose = true;
+    options.refine_pose = true;
+    return;
+  }
+  throw InputError("--method: '" + std::string(method) + "' is not one of paper, best");
 }
 
 std::string_view VariantName(const EstimatorOptions& options) {
@@ -72,7 +111,8 @@ EstimateResult EstimatePositions(const DetectionsHeader& header, const std::vect
     out.outside_schema = codes.outside_schema;
     result.payloads_outside_schema += codes.outside_schema;
     result.duplicate_detections += codes.duplicates;
-    out.pose = EstimateFramePose(frame, codes, camera, options.keypoints, options.pnp);
+    out.pose = EstimateFramePose(frame, codes, camera, options.keypoints, options.pnp,
+                                 options.disambiguate_pose || options.keep_pose_alternatives);
     const bool counted = out.pose.status == FramePoseStatus::kOk;
     result.frames_with_pose += counted;
     for (const ClassifiedCodes::Inventory& inventory : codes.inventory) {
@@ -86,6 +126,78 @@ EstimateResult EstimatePositions(const DetectionsHeader& header, const std::vect
   }
   const Clock::time_point posed = Clock::now();
   double dbscan_ms = 0.0, triangulation_ms = 0.0;
+
+  if (options.disambiguate_pose) {
+    std::vector<PoseChoiceFrame> choice_frames(result.frames.size());
+    for (size_t f = 0; f < result.frames.size(); ++f) {
+      const FramePose& pose = result.frames[f].pose;
+      PoseChoiceFrame& c = choice_frames[f];
+      c.frame_index = result.frames[f].frame_index;
+      if (pose.status != FramePoseStatus::kOk) continue;
+      c.correspondences = pose.correspondences;
+      c.T_world_camera.push_back(pose.T_world_camera);
+      c.rms_px.push_back(pose.rms_reprojection_px);
+      if (pose.has_alternative) {
+        c.T_world_camera.push_back(pose.T_world_camera_alternative);
+        c.rms_px.push_back(pose.rms_alternative_px);
+        ++result.frames_with_alternative;
+      }
+    }
+    const std::vector<int> chosen = ChoosePoseSolutions(choice_frames, PoseAmbiguityOptions{});
+    for (size_t f = 0; f < result.frames.size(); ++f) {
+      if (chosen[f] == 1) {
+        SwapWithAlternative(result.frames[f].pose);
+        ++result.alternatives_chosen;
+      }
+    }
+  }
+  const Clock::time_point disambiguated = Clock::now();
+
+  // Ceres refinement of the chosen pose, and every pose's covariance where the reprojection
+  // position needs it. The pixel variance is pooled over all frames (a 4-point fit has 2
+  // degrees of freedom: one frame alone cannot tell its noise).
+  const bool need_covariance = options.position == PositionMethod::kReprojection;
+  if (options.refine_pose || need_covariance) {
+    PoseRefinementOptions refine;
+    refine.max_iterations = options.refine_pose ? 20 : 0;
+    std::vector<PoseRefinement> refined(result.frames.size());
+    double chi2 = 0.0;
+    int64_t dof = 0;
+    for (size_t f = 0; f < result.frames.size(); ++f) {
+      FramePose& pose = result.frames[f].pose;
+      if (pose.status != FramePoseStatus::kOk) continue;
+      const ClassifiedCodes codes = ClassifyCodes(frames[f]);
+      GroundPayload ground;
+      for (const ClassifiedCodes::Ground& g : codes.ground) {
+        if (g.code == pose.ground_code) ground = g.payload;
+      }
+      const Correspondences points =
+          KeypointCorrespondences(frames[f].codes[pose.ground_code], options.keypoints, ground.side_mm / 1000.0);
+      refined[f] = RefineMarkerPose(points.object, points.image, camera, pose.T_camera_marker, refine);
+      if (!refined[f].ok) continue;
+      if (options.refine_pose) {
+        const Pose T_world_camera = CameraPoseInWorld(pose.T_world_marker, refined[f].T_camera_marker);
+        if (T_world_camera.matrix().allFinite()) {
+          pose.T_camera_marker = refined[f].T_camera_marker;
+          pose.T_world_camera = T_world_camera;
+          pose.drone_position = T_world_camera.translation();
+          pose.rms_reprojection_px = refined[f].rms_px;
+          pose.refined = true;
+        }
+      }
+      chi2 += refined[f].chi2_px2;
+      dof += refined[f].dof;
+    }
+    const double sigma2 = dof > 0 ? chi2 / static_cast<double>(dof) : 0.0;
+    result.pose_sigma_px = std::sqrt(sigma2);
+    for (size_t f = 0; f < result.frames.size(); ++f) {
+      FramePose& pose = result.frames[f].pose;
+      if (pose.status != FramePoseStatus::kOk || !refined[f].ok || !(sigma2 > 0.0)) continue;
+      pose.has_covariance = true;
+      pose.covariance = sigma2 * refined[f].information_inverse;
+    }
+  }
+  const Clock::time_point refined_at = Clock::now();
 
   DbscanOptions dbscan_options;
   dbscan_options.eps = options.dbscan_eps;
@@ -149,6 +261,7 @@ EstimateResult EstimatePositions(const DetectionsHeader& header, const std::vect
 
     const Clock::time_point t0 = Clock::now();
     std::vector<Ray> rays;
+    std::vector<Sighting> kept_rays;
     rays.reserve(kept.size());
     for (const Sighting& s : kept) {
       const FramePose& pose = result.frames[s.frame].pose;
@@ -158,22 +271,59 @@ EstimateResult EstimatePositions(const DetectionsHeader& header, const std::vect
       ray.direction = (pose.T_world_camera.linear() * ray_camera).normalized();
       if (!ray.direction.allFinite() || !ray.origin.allFinite()) continue;  // a non-finite centre
       rays.push_back(ray);
+      kept_rays.push_back(s);
       result.frames[s.frame].codes[s.entry].kept = true;
     }
     estimate.frames_used = static_cast<int>(rays.size());
-    const TriangulationResult triangulated = TriangulateRays(rays, triangulation_options);
-    triangulation_ms += Ms(t0, Clock::now());
-    estimate.pairs_used = triangulated.pairs_used;
-    if (!triangulated.valid) {
+    if (options.position == PositionMethod::kPairwise) {
+      const TriangulationResult triangulated = TriangulateRays(rays, triangulation_options);
+      triangulation_ms += Ms(t0, Clock::now());
+      estimate.pairs_used = triangulated.pairs_used;
+      if (!triangulated.valid) {
+        finish(InventoryStatus::kDegenerate);
+        continue;
+      }
+      estimate.position = triangulated.position;
+      finish(InventoryStatus::kOk);
+      continue;
+    }
+    const RayLeastSquaresResult nearest = NearestPointToRays(rays);
+    if (!nearest.valid) {
+      triangulation_ms += Ms(t0, Clock::now());
       finish(InventoryStatus::kDegenerate);
       continue;
     }
-    estimate.position = triangulated.position;
+    estimate.position = nearest.position;
+    estimate.covariance = nearest.covariance;
+    estimate.has_covariance = true;
+    if (options.position == PositionMethod::kReprojection) {
+      std::vector<PositionObservation> observations;
+      observations.reserve(kept_rays.size());
+      for (const Sighting& s : kept_rays) {
+        const FramePose& pose = result.frames[s.frame].pose;
+        PositionObservation o;
+        o.T_camera_world = pose.T_world_camera.inverse(Eigen::Isometry);
+        o.T_marker_world = pose.T_world_marker.inverse(Eigen::Isometry);
+        o.pixel = frames[s.frame].codes[s.code].centre;
+        if (pose.has_covariance) o.pose_covariance = pose.covariance;
+        observations.push_back(o);
+      }
+      const ReprojectionPositionResult reprojected =
+          EstimatePositionByReprojection(observations, camera, nearest.position, ReprojectionPositionOptions{});
+      // When the solve fails (too few frames in front of the camera), the ray estimate stands.
+      if (reprojected.valid) {
+        estimate.position = reprojected.position;
+        estimate.covariance = reprojected.covariance;
+      }
+    }
+    triangulation_ms += Ms(t0, Clock::now());
     finish(InventoryStatus::kOk);
   }
 
   const Clock::time_point end = Clock::now();
   result.timings.pose_ms = Ms(start, posed);
+  result.timings.disambiguation_ms = Ms(posed, disambiguated);
+  result.timings.refinement_ms = Ms(disambiguated, refined_at);
   result.timings.dbscan_ms = dbscan_ms;
   result.timings.triangulation_ms = triangulation_ms;
   result.timings.total_ms = Ms(start, end);

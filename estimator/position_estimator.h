@@ -18,6 +18,15 @@
 
 namespace yardstick {
 
+// `--position`: how the kept rays become a position.
+enum class PositionMethod {
+  kPairwise,      // the paper: (sin-weighted) mean of all pair midpoints, O(n^2)
+  kRays,          // least-squares point nearest to all rays, O(n), with covariance
+  kReprojection,  // Ceres: reprojection error of the centre over the frames, pose covariance propagated
+};
+std::string_view ToString(PositionMethod method);
+PositionMethod ParsePositionMethod(std::string_view text);  // throws InputError naming --position
+
 struct EstimatorOptions {
   KeypointSet keypoints = KeypointSet::kQuad;  // --keypoints
   // --pnp. IPPE by default: on exact projections it recovers the pose to ~1e-12 m for both
@@ -34,9 +43,21 @@ struct EstimatorOptions {
   double min_baseline_m = 0.0;
   int num_threads = 0;  // pair loop; 0 = all cores. Never changes the output.
 
+  // Beyond the paper (docs/best-estimator.md). Defaults: the paper's method.
+  PositionMethod position = PositionMethod::kPairwise;  // --position
+  bool disambiguate_pose = false;  // --disambiguate: IPPE's two solutions, chosen over the flight
+  bool refine_pose = false;        // --refine-pose: Ceres reprojection refinement with Huber loss
+  // Report IPPE's second pose per frame even without disambiguation (eval's flip rate). Never
+  // changes an estimate.
+  bool keep_pose_alternatives = false;
+
   // Throws InputError naming the bad field (as its CLI flag).
   void Check() const;
 };
+
+// `estimate --method`: "paper" (the defaults above) or "best" (every switch that measured
+// better: docs/best-estimator.md). Sets the fields a preset owns and leaves the others.
+void ApplyMethodPreset(std::string_view method, EstimatorOptions& options);  // throws InputError naming --method
 
 // "base", "proposed", "without_dbscan", "without_correction" (DESIGN.md §5).
 std::string_view VariantName(const EstimatorOptions& options);
@@ -76,12 +97,17 @@ struct InventoryEstimate {
   int frames_used = 0;     // ... kept by DBSCAN (all counted frames without DBSCAN)
   int clusters = 0;        // DBSCAN clusters among the counted frames
   int64_t pairs_used = 0;
+  // World-frame 3x3 covariance of `position` (m^2), from the ray or reprojection methods.
+  bool has_covariance = false;
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
 };
 
 struct EstimateTimings {
   double pose_ms = 0.0;
   double dbscan_ms = 0.0;
-  double triangulation_ms = 0.0;
+  double triangulation_ms = 0.0;  // the position step, whichever method
+  double disambiguation_ms = 0.0;
+  double refinement_ms = 0.0;     // Ceres pose refinement / pose covariances
   double total_ms = 0.0;
 };
 
@@ -92,6 +118,9 @@ struct EstimateResult {
   int frames_with_pose = 0;
   int payloads_outside_schema = 0;  // summed over frames
   int duplicate_detections = 0;     // an inventory payload decoded twice in one frame
+  int frames_with_alternative = 0;  // IPPE gave a second pose (with disambiguation)
+  int alternatives_chosen = 0;      // ... and the disambiguation took it over IPPE's best
+  double pose_sigma_px = 0.0;       // pooled raw-pixel noise of the ground-code fits (covariances)
   EstimateTimings timings;          // not deterministic; written apart
 };
 

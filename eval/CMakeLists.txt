@@ -2,7 +2,10 @@
 # outputs, never on the renderer's GL backend.
 add_library(yardstick_eval
   ablation.cc
+  pair_errors.cc
+  plot_canvas.cc
   regression_check.cc
+  report_plots.cc
   run_truth.cc
   score.cc
   sweep_config.cc

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/pose.h"
 #include "estimator/position_estimator.h"
 
 namespace yardstick {
@@ -85,6 +86,110 @@ std::vector<AblationCell> RunAblation(const std::vector<AblationRun>& runs, cons
   return cells;
 }
 
+std::vector<BeyondPaperRow> BeyondPaperRows(const AblationOptions& options) {
+  EstimatorOptions o;
+  o.keypoints = KeypointSet::kDataZone;
+  o.pnp = PnpMethod::kIppe;
+  o.dbscan_eps = options.dbscan_eps;
+  o.dbscan_min_pts = options.dbscan_min_pts;
+  o.keep_pose_alternatives = true;
+  std::vector<BeyondPaperRow> rows;
+  auto add = [&](const char* name, const char* key) {
+    BeyondPaperRow row;
+    row.name = name;
+    row.key = key;
+    row.options = o;
+    rows.push_back(std::move(row));
+  };
+  add("Proposed (data zone, IPPE)", "proposed");
+  o.disambiguate_pose = true;
+  add("+ pose disambiguation", "disambiguate");
+  o.keypoints = KeypointSet::kPatterns;
+  add("+ pattern points", "patterns");
+  o.refine_pose = true;
+  add("+ Ceres pose refinement", "refine_pose");
+  o.position = PositionMethod::kRays;
+  add("+ O(n) rays", "rays");
+  o.position = PositionMethod::kReprojection;
+  add("+ Ceres reprojection position (best)", "best");
+  return rows;
+}
+
+std::vector<BeyondPaperRow> RunBeyondPaperAblation(const std::vector<AblationRun>& runs, const AblationOptions& options) {
+  options.Check();
+  std::vector<std::vector<TumPose>> trajectories;
+  for (const AblationRun& run : runs) {
+    const std::filesystem::path groundtruth = run.run_dir / "groundtruth.txt";
+    std::error_code ec;
+    trajectories.push_back(std::filesystem::is_regular_file(groundtruth, ec) ? ReadTumFile(groundtruth)
+                                                                             : std::vector<TumPose>{});
+  }
+  std::vector<BeyondPaperRow> rows = BeyondPaperRows(options);
+  for (BeyondPaperRow& row : rows) {
+    std::vector<double> errors;
+    for (size_t r = 0; r < runs.size(); ++r) {
+      const AblationRun& run = runs[r];
+      const EstimateResult result = EstimatePositions(run.header, run.frames, row.options);
+      const ScoreReport report = ScoreEstimate(run.truth, ToEstimatedPositions(result.inventory));
+      for (const CodeScore& score : report.codes) {
+        if (score.error_m) errors.push_back(*score.error_m);
+        if (score.mahalanobis2) {
+          ++row.with_covariance;
+          row.inside_95 += *score.mahalanobis2 <= kChiSquare3Dof95;
+        }
+        row.per_code.push_back(score);
+        row.per_code_run.push_back(run.run_dir.string());
+      }
+      row.codes += static_cast<int>(report.codes.size());
+      for (const FrameEstimate& frame : result.frames) {
+        const FramePose& pose = frame.pose;
+        if (pose.status != FramePoseStatus::kOk || !pose.has_alternative) continue;
+        if (frame.frame_index < 0 || frame.frame_index >= static_cast<int>(trajectories[r].size())) continue;
+        const Eigen::Matrix3d& truth = trajectories[r][frame.frame_index].T_world_camera.linear();
+        ++row.frames_with_alternative;
+        row.flips += RotationAngle(pose.T_world_camera.linear(), truth) >
+                     RotationAngle(pose.T_world_camera_alternative.linear(), truth);
+      }
+    }
+    row.errors = ComputeErrorStats(errors);
+  }
+  return rows;
+}
+
+std::vector<std::string> BeyondPaperFindings(const std::vector<AblationCell>& cells,
+                                             const std::vector<BeyondPaperRow>& rows) {
+  std::vector<std::string> findings;
+  if (rows.empty()) return findings;
+  const BeyondPaperRow& best = rows.back();
+  // The paper's Proposed on data zone, the better of the solvers in the table.
+  const AblationCell* reference = nullptr;
+  for (const AblationCell& cell : cells) {
+    if (std::string(cell.variant->key) != "proposed" || cell.keypoints != KeypointSet::kDataZone || cell.errors.count == 0) continue;
+    if (!reference || cell.errors.mean < reference->errors.mean) reference = &cell;
+  }
+  if (reference && best.errors.count > 0) {
+    const double proposed = reference->errors.mean;
+    const double target = proposed < 0.02 ? proposed / 2.0 : std::min(0.03, proposed / 4.0);
+    findings.push_back("best method: mean " + Fixed(best.errors.mean) + " m vs Proposed (data zone, " +
+                       std::string(ToString(reference->pnp)) + ") " + Fixed(proposed) + " m: " +
+                       Fixed(proposed / std::max(best.errors.mean, 1e-12), 1) + "x better; target <= " + Fixed(target) +
+                       " m (" + (proposed < 0.02 ? "1/2, Proposed under 2 cm" : "1/4 and <= 0.03 m") + "): " +
+                       (best.errors.mean <= target ? "met" : "not met"));
+  }
+  if (best.with_covariance > 0) {
+    findings.push_back("best method: " + std::to_string(best.inside_95) + " of " + std::to_string(best.with_covariance) +
+                       " located codes (" + Fixed(100.0 * best.coverage(), 1) +
+                       "%) lie inside their 95% ellipsoid (target 90-99%)");
+  }
+  for (const BeyondPaperRow& row : rows) {
+    if (row.frames_with_alternative == 0) continue;
+    findings.push_back(row.name + ": planar-pose flips " + std::to_string(row.flips) + " of " +
+                       std::to_string(row.frames_with_alternative) + " frames with two solutions (" +
+                       Fixed(100.0 * row.flip_rate(), 2) + "%)");
+  }
+  return findings;
+}
+
 std::vector<std::string> AblationFindings(const std::vector<AblationCell>& cells) {
   std::vector<std::string> findings;
   for (const PnpMethod pnp : SolversOf(cells)) {
@@ -111,7 +216,7 @@ std::vector<std::string> AblationFindings(const std::vector<AblationCell>& cells
 }
 
 std::string AblationMarkdown(const std::vector<AblationCell>& cells, const std::vector<std::string>& findings,
-                             const std::vector<AblationRun>& runs) {
+                             const std::vector<AblationRun>& runs, const std::vector<BeyondPaperRow>& beyond) {
   std::ostringstream md;
   md << "# Ablation (the paper's Table 2 layout)\n\n";
   md << "Error of the estimated inventory positions in metres, pooled over every inventory code of "
@@ -132,8 +237,35 @@ std::string AblationMarkdown(const std::vector<AblationCell>& cells, const std::
     }
     md << "\n";
   }
+  if (!beyond.empty()) {
+    md << "## Beyond the paper (cumulative switches on Proposed, data zone, IPPE)\n\n";
+    md << "Each row adds one switch to the row above (docs/best-estimator.md). Coverage: share of located codes "
+          "whose true error lies inside their 95% ellipsoid (Mahalanobis^2 <= 7.815). Flips: frames whose pose is "
+          "farther from the true camera rotation than IPPE's other solution.\n\n";
+    md << "| Row | mean | SD | median | p90 | max | located | inside 95% ellipsoid | flips |\n";
+    md << "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+    for (const BeyondPaperRow& row : beyond) {
+      const ErrorStats& e = row.errors;
+      md << "| " << row.name << " | " << Fixed(e.mean) << " | " << Fixed(e.sd) << " | " << Fixed(e.median) << " | "
+         << Fixed(e.p90) << " | " << Fixed(e.max) << " | " << e.count << "/" << row.codes << " | ";
+      if (row.with_covariance > 0) {
+        md << row.inside_95 << "/" << row.with_covariance << " (" << Fixed(100.0 * row.coverage(), 1) << "%)";
+      } else {
+        md << "-";
+      }
+      md << " | ";
+      if (row.frames_with_alternative > 0) {
+        md << row.flips << "/" << row.frames_with_alternative << " (" << Fixed(100.0 * row.flip_rate(), 2) << "%)";
+      } else {
+        md << "-";
+      }
+      md << " |\n";
+    }
+    md << "\n";
+  }
   md << "## Findings\n\n";
   for (const std::string& f : findings) md << "- " << f << "\n";
+  for (const std::string& f : BeyondPaperFindings(cells, beyond)) md << "- " << f << "\n";
   md << "\n## Runs\n\n";
   for (const AblationRun& run : runs) {
     md << "- `" << run.run_dir.string() << "`: " << run.frames.size() << " frames, segmenter " << run.header.segmenter
@@ -142,7 +274,7 @@ std::string AblationMarkdown(const std::vector<AblationCell>& cells, const std::
   return md.str();
 }
 
-std::string AblationCsv(const std::vector<AblationCell>& cells) {
+std::string AblationCsv(const std::vector<AblationCell>& cells, const std::vector<BeyondPaperRow>& beyond) {
   std::ostringstream csv;
   csv << "variant,keypoints,pnp,mean_m,sd_m,median_m,p90_m,max_m,located,codes,paper_mean_m,paper_sd_m\n";
   for (const AblationCell& cell : cells) {
@@ -153,11 +285,17 @@ std::string AblationCsv(const std::vector<AblationCell>& cells) {
         << Fixed(e.max, 6) << "," << e.count << "," << cell.codes << "," << Fixed(paper.mean) << "," << Fixed(paper.sd)
         << "\n";
   }
+  for (const BeyondPaperRow& row : beyond) {
+    const ErrorStats& e = row.errors;
+    csv << "beyond/" << row.key << "," << ToString(row.options.keypoints) << "," << ToString(row.options.pnp) << ","
+        << Fixed(e.mean, 6) << "," << Fixed(e.sd, 6) << "," << Fixed(e.median, 6) << "," << Fixed(e.p90, 6) << ","
+        << Fixed(e.max, 6) << "," << e.count << "," << row.codes << ",,\n";
+  }
   return csv.str();
 }
 
 Json AblationJson(const std::vector<AblationCell>& cells, const std::vector<std::string>& findings,
-                  const std::vector<AblationRun>& runs) {
+                  const std::vector<AblationRun>& runs, const std::vector<BeyondPaperRow>& beyond) {
   Json rows = Json::array();
   for (const AblationCell& cell : cells) {
     const PaperFigure paper = PaperTable2(*cell.variant, cell.keypoints);
@@ -188,7 +326,49 @@ Json AblationJson(const std::vector<AblationCell>& cells, const std::vector<std:
   for (const AblationRun& run : runs) {
     run_list.push_back({{"run", run.run_dir.string()}, {"frames", run.frames.size()}, {"segmenter", run.header.segmenter}});
   }
-  return {{"format", "yardstick-ablation"}, {"version", 1}, {"runs", run_list}, {"cells", rows}, {"findings", findings}};
+  Json out = {{"format", "yardstick-ablation"}, {"version", 1}, {"runs", run_list}, {"cells", rows}, {"findings", findings}};
+  if (!beyond.empty()) {
+    Json extra = Json::array();
+    for (const BeyondPaperRow& row : beyond) {
+      Json per_code = Json::array();
+      for (size_t i = 0; i < row.per_code.size(); ++i) {
+        const CodeScore& s = row.per_code[i];
+        per_code.push_back({{"run", row.per_code_run[i]},
+                            {"marker", s.marker_id},
+                            {"payload", s.payload},
+                            {"status", s.status},
+                            {"error_m", s.error_m ? Json(*s.error_m) : Json(nullptr)},
+                            {"mahalanobis2", s.mahalanobis2 ? Json(*s.mahalanobis2) : Json(nullptr)}});
+      }
+      const ErrorStats& e = row.errors;
+      extra.push_back({{"key", row.key},
+                       {"name", row.name},
+                       {"keypoints", std::string(ToString(row.options.keypoints))},
+                       {"pnp", std::string(ToString(row.options.pnp))},
+                       {"position", std::string(ToString(row.options.position))},
+                       {"disambiguate_pose", row.options.disambiguate_pose},
+                       {"refine_pose", row.options.refine_pose},
+                       {"mean_m", e.mean},
+                       {"sd_m", e.sd},
+                       {"median_m", e.median},
+                       {"p90_m", e.p90},
+                       {"max_m", e.max},
+                       {"located", e.count},
+                       {"codes", row.codes},
+                       {"with_covariance", row.with_covariance},
+                       {"inside_95", row.inside_95},
+                       {"coverage", row.coverage()},
+                       {"flips", row.flips},
+                       {"frames_with_alternative", row.frames_with_alternative},
+                       {"flip_rate", row.flip_rate()},
+                       {"per_code", per_code}});
+    }
+    out["beyond_paper"] = std::move(extra);
+    Json all_findings = out["findings"];
+    for (const std::string& f : BeyondPaperFindings(cells, beyond)) all_findings.push_back(f);
+    out["findings"] = std::move(all_findings);
+  }
+  return out;
 }
 
 }  // namespace yardstick

@@ -7,6 +7,7 @@
 #include "core/json_io.h"
 #include "estimator/detection.h"
 #include "estimator/pnp.h"
+#include "estimator/position_estimator.h"
 #include "eval/run_truth.h"
 #include "eval/score.h"
 
@@ -61,14 +62,47 @@ struct AblationOptions {
 // Eight variants (4 x quad/data zone) for each PnP solver, from the runs' detections alone.
 std::vector<AblationCell> RunAblation(const std::vector<AblationRun>& runs, const AblationOptions& options);
 
+// Beyond the paper (docs/best-estimator.md): rows that add one switch at a time, cumulatively,
+// on top of Proposed / data zone / IPPE, on the same runs and detections as the cells above.
+struct BeyondPaperRow {
+  std::string name;  // "+ pose disambiguation", ...
+  std::string key;   // "disambiguate", ... (files, regression keys beyond/<key>/...)
+  EstimatorOptions options;
+  ErrorStats errors;
+  int codes = 0;
+  int with_covariance = 0;  // located codes with a covariance
+  int inside_95 = 0;        // ... whose true error lies inside their 95% ellipsoid
+  // Planar-pose flips against ground truth: frames whose pose is farther from the true camera
+  // rotation than IPPE's other solution, of the frames with two solutions (runs with a
+  // groundtruth.txt only).
+  int flips = 0;
+  int frames_with_alternative = 0;
+  std::vector<CodeScore> per_code;
+  std::vector<std::string> per_code_run;
+  double coverage() const { return with_covariance > 0 ? static_cast<double>(inside_95) / with_covariance : 0.0; }
+  double flip_rate() const { return frames_with_alternative > 0 ? static_cast<double>(flips) / frames_with_alternative : 0.0; }
+};
+
+// The switches, cumulative: Proposed (data zone, IPPE), + disambiguation, + pattern points,
+// + Ceres pose refinement, + O(n) rays, + Ceres reprojection position (= `--method best`).
+std::vector<BeyondPaperRow> BeyondPaperRows(const AblationOptions& options);
+// Runs them (reads each run's groundtruth.txt for the flip rate when it exists).
+std::vector<BeyondPaperRow> RunBeyondPaperAblation(const std::vector<AblationRun>& runs, const AblationOptions& options);
+
 // The qualitative checks, as sentences: data zone better than quad? Proposed <= Base? ...
 std::vector<std::string> AblationFindings(const std::vector<AblationCell>& cells);
 
-// ablation.md (Table 2 layout, the paper's figures beside ours), ablation.csv, ablation.json.
+// Sentences on the beyond-paper rows against the acceptance targets of docs/best-estimator.md.
+std::vector<std::string> BeyondPaperFindings(const std::vector<AblationCell>& cells,
+                                             const std::vector<BeyondPaperRow>& rows);
+
+// ablation.md (Table 2 layout, the paper's figures beside ours), ablation.csv, ablation.json;
+// with `beyond` rows, a section after Table 2, rows after the cells in the CSV (variant
+// `beyond/<key>`, no paper figures) and a `beyond_paper` list in the JSON.
 std::string AblationMarkdown(const std::vector<AblationCell>& cells, const std::vector<std::string>& findings,
-                             const std::vector<AblationRun>& runs);
-std::string AblationCsv(const std::vector<AblationCell>& cells);
+                             const std::vector<AblationRun>& runs, const std::vector<BeyondPaperRow>& beyond = {});
+std::string AblationCsv(const std::vector<AblationCell>& cells, const std::vector<BeyondPaperRow>& beyond = {});
 Json AblationJson(const std::vector<AblationCell>& cells, const std::vector<std::string>& findings,
-                  const std::vector<AblationRun>& runs);
+                  const std::vector<AblationRun>& runs, const std::vector<BeyondPaperRow>& beyond = {});
 
 }  // namespace yardstick

@@ -31,6 +31,15 @@ std::vector<std::pair<std::string, double>> AblationFigures(const Json& ablation
       if (cell.contains(figure) && cell[figure].is_number()) figures.emplace_back(prefix + "/" + figure, cell[figure].get<double>());
     }
   }
+  // Beyond-the-paper rows (docs/best-estimator.md), when the report has them.
+  if (ablation.contains("beyond_paper") && ablation["beyond_paper"].is_array()) {
+    for (const Json& row : ablation["beyond_paper"]) {
+      const std::string prefix = "beyond/" + row.value("key", "?");
+      for (const char* figure : {"mean_m", "sd_m", "median_m", "located"}) {
+        if (row.contains(figure) && row[figure].is_number()) figures.emplace_back(prefix + "/" + figure, row[figure].get<double>());
+      }
+    }
+  }
   return figures;
 }
 

@@ -5,6 +5,8 @@
 #include <map>
 #include <set>
 
+#include <Eigen/Cholesky>
+
 namespace yardstick {
 
 ErrorStats ComputeErrorStats(std::vector<double> errors) {
@@ -39,6 +41,8 @@ std::vector<EstimatedPosition> ToEstimatedPositions(const std::vector<InventoryE
     e.position = code.position;
     e.frames_used = code.frames_used;
     e.pairs_used = code.pairs_used;
+    e.has_covariance = code.has_covariance;
+    e.covariance = code.covariance;
     estimated.push_back(e);
   }
   return estimated;
@@ -62,7 +66,15 @@ ScoreReport ScoreEstimate(const std::vector<TruthMarker>& truth, const std::vect
     } else {
       score.status = found->second->status;
       if (found->second->status == "ok") {
-        score.error_m = (found->second->position - marker.T_world_marker.translation()).norm();
+        const Eigen::Vector3d error = found->second->position - marker.T_world_marker.translation();
+        score.error_m = error.norm();
+        if (found->second->has_covariance) {
+          const Eigen::LDLT<Eigen::Matrix3d> ldlt(found->second->covariance);
+          if (ldlt.info() == Eigen::Success && ldlt.isPositive()) {
+            const double d2 = error.dot(ldlt.solve(error));
+            if (std::isfinite(d2) && d2 >= 0.0) score.mahalanobis2 = d2;
+          }
+        }
         errors.push_back(*score.error_m);
       }
     }

@@ -17,7 +17,13 @@ struct CodeScore {
   std::string payload;
   std::string status;             // estimator status, or "not_seen" when the estimate lacks the code
   std::optional<double> error_m;  // Euclidean distance to the truth, when located
+  // e^T C^-1 e of the true error e under the estimate's covariance C, when it has one
+  // (chi-square with 3 dof when C is calibrated: <= 7.815 inside the 95% ellipsoid).
+  std::optional<double> mahalanobis2;
 };
+
+// The 95% quantile of chi-square with 3 degrees of freedom.
+inline constexpr double kChiSquare3Dof95 = 7.815;
 
 struct ErrorStats {
   int count = 0;

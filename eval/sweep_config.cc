@@ -1,5 +1,7 @@
 #include "eval/sweep_config.h"
 
+#include <algorithm>
+
 #include <yaml-cpp/yaml.h>
 
 #include <set>
@@ -113,6 +115,14 @@ SweepConfig LoadSweepConfig(const fs::path& path) {
         } else if (key == "pnp") {
           config.pnp.clear();
           for (const std::string& v : Strings(entry.second, path, "estimator.pnp")) config.pnp.push_back(ParsePnpMethod(v));
+        } else if (key == "methods") {
+          config.methods.clear();
+          for (const std::string& v : Strings(entry.second, path, "estimator.methods")) {
+            if (v != "paper" && v != "best") {
+              throw InputError(Where(path, entry.first) + ": estimator.methods value '" + v + "' is not one of paper, best");
+            }
+            if (std::find(config.methods.begin(), config.methods.end(), v) == config.methods.end()) config.methods.push_back(v);
+          }
         } else {
           throw InputError(Where(path, entry.first) + ": unknown field 'estimator." + key + "'");
         }

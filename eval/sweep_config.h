@@ -29,6 +29,9 @@ struct SweepConfig {
   std::string segmenter = "classical";
   std::vector<KeypointSet> keypoints = {KeypointSet::kDataZone};
   std::vector<PnpMethod> pnp = {PnpMethod::kIppe};
+  // `estimator.methods`: "paper" (a row per keypoint set x solver above) and/or "best" (one row
+  // per trial with `estimate --method best`, which fixes its own keypoints and solver).
+  std::vector<std::string> methods = {"paper"};
 
   int cells() const;
   int trials() const { return cells() * trials_per_cell; }

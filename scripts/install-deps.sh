@@ -21,6 +21,8 @@ PACKAGES=(
   libtbb-dev
   libnanoflann-dev
   parallel
+  # `yardstick train` (YARDSTICK_BUILD_TRAINING, default ON): PyTorch for /usr/bin/python3.
+  python3-torch python3-numpy python3-pil
   # Built-in background photos for `generate` when no --backgrounds is given.
   plasma-workspace-wallpapers mate-backgrounds
 )

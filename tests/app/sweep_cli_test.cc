@@ -8,6 +8,9 @@
 #include <fstream>
 #include <sstream>
 
+#include <opencv2/core.hpp>
+
+#include "core/image_io.h"
 #include "core/json_io.h"
 
 namespace fs = std::filesystem;
@@ -42,6 +45,13 @@ TEST_F(SweepCliTest, TwoShardsThroughGnuParallelMergeToTheOneProcessRun) {
   ASSERT_EQ(RunYardstick("sweep merge " + two.string()), 0);
   EXPECT_EQ(ReadText(one / "results.jsonl"), ReadText(two / "results.jsonl"));
   EXPECT_EQ(ReadText(one / "summary.json"), ReadText(two / "summary.json"));
+  // The plot of the swept parameter: a PNG, and the same bytes however the trials were sharded.
+  const fs::path plot = one / "plot_sensor.noise_sigma.png";
+  ASSERT_TRUE(fs::exists(plot));
+  const cv::Mat image = ReadImageBgr8(plot);
+  EXPECT_EQ(image.cols, 1200);
+  EXPECT_EQ(image.rows, 800);
+  EXPECT_EQ(ReadText(plot), ReadText(two / "plot_sensor.noise_sigma.png"));
   const Json summary = ReadJsonFile(one / "summary.json");
   EXPECT_EQ(summary["trials"], 4);
   ASSERT_EQ(summary["cells"].size(), 4u);  // 2 cells x 2 keypoint sets
@@ -66,6 +76,7 @@ TEST_F(SweepCliTest, BadInputExitsTwo) {
   ASSERT_EQ(RunYardstick("sweep --quiet --config " + config_.string() + " --out " + out.string() + " --shard 1/2"), 0);
   EXPECT_EQ(RunYardstick("sweep merge " + out.string()), 2);
   EXPECT_FALSE(fs::exists(out / "results.jsonl"));
+  EXPECT_FALSE(fs::exists(out / "plot_sensor.noise_sigma.png"));
 }
 
 }  // namespace

@@ -45,6 +45,19 @@ TEST(DetectionsIoTest, RoundTripIsBitExact) {
   frames[6].frame_index = 14;
   frames[1].codes.clear();  // a frame with nothing decoded
   frames[1].candidates = 3;
+  // Pattern points with all 17 digits on every code but one (which has none).
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> pixel(0.0, 1440.0);
+  bool first = true;
+  for (FrameDetections& f : frames) {
+    for (CodeDetection& code : f.codes) {
+      if (first) {
+        first = false;
+        continue;
+      }
+      for (int k = 0; k < 40; ++k) code.pattern_points.push_back({Eigen::Vector2d(-0.5 + k % 29, 6.5), Eigen::Vector2d(pixel(rng), pixel(rng))});
+    }
+  }
   const std::string path = TempPath("roundtrip.jsonl");
   WriteDetectionsFile(path, header, frames);
   const DetectionsFile file = ReadDetectionsFile(path);
@@ -72,6 +85,11 @@ TEST(DetectionsIoTest, RoundTripIsBitExact) {
         ExpectSame(x.datazone[i], y.datazone[i]);
       }
       ExpectSame(x.centre, y.centre);
+      ASSERT_EQ(x.pattern_points.size(), y.pattern_points.size());
+      for (size_t k = 0; k < y.pattern_points.size(); ++k) {
+        ExpectSame(x.pattern_points[k].module, y.pattern_points[k].module);
+        ExpectSame(x.pattern_points[k].pixel, y.pattern_points[k].pixel);
+      }
     }
   }
   // Writing what was read gives the same bytes.
@@ -140,6 +158,38 @@ TEST(DetectionsIoTest, MalformedFilesNameFileLineAndField) {
   ExpectInputError("negative_frame.jsonl", HeaderLine() + negative_frame, {"line 2", "frame"});
 }
 
+TEST(DetectionsIoTest, PatternPointsAreOptionalAndChecked) {
+  // A file from before pattern points: no key, codes read with none.
+  std::string frame = FrameLine(0);
+  const std::string key = ",\"pattern_points\":[]";
+  ASSERT_NE(frame.find(key), std::string::npos) << frame;
+  std::string old = frame;
+  old.erase(old.find(key), key.size());
+  const std::string path = TempPath("old.jsonl");
+  WriteText(path, HeaderLine() + old);
+  const DetectionsFile file = ReadDetectionsFile(path);
+  ASSERT_EQ(file.frames.size(), 1u);
+  ASSERT_EQ(file.frames[0].codes.size(), 1u);
+  EXPECT_TRUE(file.frames[0].codes[0].pattern_points.empty());
+
+  const auto with = [&](const std::string& value) {
+    std::string line = frame;
+    line.replace(line.find(key), key.size(), ",\"pattern_points\":" + value);
+    return HeaderLine() + line;
+  };
+  WriteText(path, with("[[-0.5,-0.5,811.25,1243.5],[22.5,21.5,700.0,1357.0]]"));
+  const DetectionsFile two = ReadDetectionsFile(path);
+  ASSERT_EQ(two.frames[0].codes[0].pattern_points.size(), 2u);
+  EXPECT_EQ(two.frames[0].codes[0].pattern_points[1].module, Eigen::Vector2d(22.5, 21.5));
+  EXPECT_EQ(two.frames[0].codes[0].pattern_points[1].pixel, Eigen::Vector2d(700.0, 1357.0));
+
+  ExpectInputError("pp_not_array.jsonl", with("{}"), {"line 2", "codes[0].pattern_points"});
+  ExpectInputError("pp_triple.jsonl", with("[[1.5,2.5,3.0]]"), {"line 2", "codes[0].pattern_points[0]"});
+  ExpectInputError("pp_string.jsonl", with("[[-0.5,-0.5,811.25,1243.5],[1.5,2.5,\"x\",4.0]]"),
+                   {"line 2", "codes[0].pattern_points[1][2]"});
+  ExpectInputError("pp_range.jsonl", with("[[1.5,400.5,3.0,4.0]]"), {"line 2", "codes[0].pattern_points[0][1]"});
+}
+
 TEST(DetectionsIoTest, NonFiniteNumbersAreNotWritten) {
   FrameDetections frame;
   CodeDetection code;
@@ -147,6 +197,9 @@ TEST(DetectionsIoTest, NonFiniteNumbersAreNotWritten) {
   code.datazone.fill(Eigen::Vector2d::Zero());
   code.centre = Eigen::Vector2d(std::numeric_limits<double>::quiet_NaN(), 0);
   frame.codes.push_back(code);
+  EXPECT_THROW(FrameDetectionsToJson(frame), std::invalid_argument);
+  frame.codes[0].centre = Eigen::Vector2d::Zero();
+  frame.codes[0].pattern_points.push_back({Eigen::Vector2d(0.5, 0.5), Eigen::Vector2d(std::numeric_limits<double>::infinity(), 0)});
   EXPECT_THROW(FrameDetectionsToJson(frame), std::invalid_argument);
 }
 

@@ -71,6 +71,15 @@ TEST(DetectorTest, KeypointOrderAndAccuracyInEveryOrientation) {
           << "quarter " << quarter << " data-zone point " << i;
     }
     EXPECT_LT(cv::norm(cv::Point2d(code.centre.x(), code.centre.y()) - Apply(view.image_from_sheet, 14.5, 14.5)), 0.25);
+    // Pattern points carry the symbol's own module coordinates whatever the orientation in the
+    // image: module (c, r) is sheet (c + 0.5, r + 0.5).
+    EXPECT_GE(code.pattern_points.size(), 60u) << "quarter " << quarter;
+    for (const PatternPoint& p : code.pattern_points) {
+      EXPECT_LT(cv::norm(cv::Point2d(p.pixel.x(), p.pixel.y()) -
+                         Apply(view.image_from_sheet, p.module.x() + 0.5, p.module.y() + 0.5)),
+                0.3)
+          << "quarter " << quarter << " module " << p.module.transpose();
+    }
   }
 }
 

@@ -1,5 +1,16 @@
 yardstick_add_test(eval_test
-  SOURCES regression_check_test.cc score_test.cc segmentation_metrics_test.cc
+  SOURCES regression_check_test.cc score_test.cc segmentation_metrics_test.cc plot_canvas_test.cc report_plots_test.cc
+    ${PROJECT_SOURCE_DIR}/tests/estimator/synthetic_detections.cc
   LIBS yardstick::eval yardstick::core yardstick::detector opencv_imgproc opencv_imgcodecs)
+# The report plot tests build their detections with the estimator tests' synthetic scenes.
+target_include_directories(eval_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/estimator)
 # The segmentation test runs `yardstick generate` and `yardstick eval segmentation`.
 add_dependencies(eval_test yardstick)
+
+# `yardstick eval ablation` end to end on a small rendered run.
+if(TARGET yardstick::renderer_gl)
+  yardstick_add_test(ablation_cli_test
+    SOURCES ablation_cli_test.cc
+    LIBS yardstick::core opencv_core)
+  add_dependencies(ablation_cli_test yardstick)
+endif()

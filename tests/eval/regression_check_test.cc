@@ -44,5 +44,14 @@ TEST(RegressionCheckTest, MissingFiguresRegressAndTolerancesAreKept) {
   EXPECT_THROW(CompareWithBaseline(Report(0.1, 1), Json::object(), "b"), InputError);
 }
 
+TEST(RegressionCheckTest, BeyondPaperRowsAreFigures) {
+  const Json report = {{"cells", Json::array()},
+                       {"beyond_paper", {{{"key", "best"}, {"mean_m", 0.0016}, {"sd_m", 0.001}, {"median_m", 0.001}, {"located", 50}}}}};
+  const auto figures = AblationFigures(report);
+  ASSERT_EQ(figures.size(), 4u);
+  EXPECT_EQ(figures[0].first, "beyond/best/mean_m");
+  EXPECT_EQ(figures[3].first, "beyond/best/located");
+}
+
 }  // namespace
 }  // namespace yardstick

@@ -57,5 +57,25 @@ TEST(ScoreTest, Quantiles) {
   EXPECT_NEAR(stats.p90, 4.6, 1e-12);
 }
 
+TEST(ScoreTest, MahalanobisOfTheTrueErrorUnderTheCovariance) {
+  const std::vector<TruthMarker> truth = {Marker("I0", false, "YS1:I:A", {1, 2, 0.5}),
+                                          Marker("I1", false, "YS1:I:B", {3, 0, 1})};
+  EstimatedPosition a;
+  a.payload = "YS1:I:A";
+  a.status = "ok";
+  a.position = Eigen::Vector3d(1.002, 2, 0.5);  // 2 mm off along x
+  a.has_covariance = true;
+  a.covariance = Eigen::Vector3d(1e-6, 4e-6, 9e-6).asDiagonal();  // sigma_x = 1 mm
+  EstimatedPosition b;
+  b.payload = "YS1:I:B";
+  b.status = "ok";
+  b.position = Eigen::Vector3d(3, 0, 1);
+  const ScoreReport report = ScoreEstimate(truth, {a, b});
+  ASSERT_TRUE(report.codes[0].mahalanobis2.has_value());
+  EXPECT_NEAR(*report.codes[0].mahalanobis2, 4.0, 1e-9);
+  EXPECT_LE(*report.codes[0].mahalanobis2, kChiSquare3Dof95);
+  EXPECT_FALSE(report.codes[1].mahalanobis2.has_value());  // no covariance
+}
+
 }  // namespace
 }  // namespace yardstick

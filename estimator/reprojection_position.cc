@@ -1,0 +1,231 @@
+#include "estimator/reprojection_position.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <ceres/ceres.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+
+#include "core/error.h"
+#include "estimator/camera_projection.h"
+
+namespace yardstick {
+
+void ReprojectionPositionOptions::Check() const {
+  if (!(huber > 0.0) || !std::isfinite(huber)) throw InputError("reprojection position: huber must be positive");
+  if (max_iterations < 1) throw InputError("reprojection position: max_iterations must be >= 1");
+  if (!(min_sigma_px > 0.0)) throw InputError("reprojection position: min_sigma_px must be positive");
+  if (max_lag < 0) throw InputError("reprojection position: max_lag must be >= 0");
+}
+
+namespace {
+
+// Whitened reprojection residual of a world point in one frame.
+struct CentreCost {
+  CentreCost(const CameraModel& camera, const Pose& T_camera_world, const Eigen::Vector2d& pixel,
+             const Eigen::Matrix2d& sqrt_information)
+      : camera(camera), R(T_camera_world.linear()), t(T_camera_world.translation()), pixel(pixel),
+        L(sqrt_information) {}
+  template <typename T>
+  bool operator()(const T* X, T* residual) const {
+    T p[3];
+    for (int r = 0; r < 3; ++r) p[r] = T(R(r, 0)) * X[0] + T(R(r, 1)) * X[1] + T(R(r, 2)) * X[2] + T(t(r));
+    if (!(p[2] > T(0.0))) return false;
+    T q[2];
+    internal::ProjectPoint(camera, p, q);
+    const T e0 = q[0] - T(pixel.x()), e1 = q[1] - T(pixel.y());
+    residual[0] = T(L(0, 0)) * e0 + T(L(0, 1)) * e1;
+    residual[1] = T(L(1, 0)) * e0 + T(L(1, 1)) * e1;
+    return true;
+  }
+  const CameraModel& camera;
+  Eigen::Matrix3d R;
+  Eigen::Vector3d t;
+  Eigen::Vector2d pixel;
+  Eigen::Matrix2d L;
+};
+
+struct Linearised {
+  bool ok = false;
+  Eigen::Matrix<double, 2, 6> J_pose;
+  Eigen::Vector2d residual;            // raw pixels
+  Eigen::Matrix<double, 2, 3> J_X;     // d pixel / d X_world
+  Eigen::Matrix2d pose_part;           // J_pose Sigma_pose J_pose^T
+};
+
+Linearised Linearise(const PositionObservation& o, const CameraModel& camera, const Eigen::Vector3d& X) {
+  Linearised l;
+  const Eigen::Vector3d pc = o.T_camera_world * X;
+  if (!(pc.z() > 0.0)) return l;
+  Eigen::Matrix<double, 2, 3> J_point;
+  l.residual = ProjectWithJacobian(camera, pc, &J_point) - o.pixel;
+  l.J_X = J_point * o.T_camera_world.linear();
+  // X in the marker frame is fixed; X_camera = R X_m + t with R = exp(w) R0: d/dw = -[R0 X_m]x.
+  const Pose T_camera_marker = o.T_camera_world * o.T_marker_world.inverse(Eigen::Isometry);
+  const Eigen::Vector3d Rx = pc - T_camera_marker.translation();
+  Eigen::Matrix<double, 3, 6> d_point;
+  d_point << 0, Rx.z(), -Rx.y(), 1, 0, 0,  //
+      -Rx.z(), 0, Rx.x(), 0, 1, 0,         //
+      Rx.y(), -Rx.x(), 0, 0, 0, 1;
+  const Eigen::Matrix<double, 2, 6> J_pose = J_point * d_point;
+  l.pose_part = J_pose * o.pose_covariance * J_pose.transpose();
+  l.J_pose = J_pose;
+  l.ok = l.residual.allFinite() && l.J_X.allFinite() && l.pose_part.allFinite();
+  return l;
+}
+
+double Chi2(const std::vector<Linearised>& lin, double sigma2) {
+  double chi2 = 0.0;
+  for (const Linearised& l : lin) {
+    if (!l.ok) continue;
+    const Eigen::Matrix2d S = sigma2 * Eigen::Matrix2d::Identity() + l.pose_part;
+    chi2 += l.residual.dot(S.ldlt().solve(l.residual));
+  }
+  return chi2;
+}
+
+// sigma_c^2 >= floor with chi2(sigma_c^2) = dof (chi2 decreases in sigma^2): bisection on a log scale.
+double CalibrateSigma2(const std::vector<Linearised>& lin, double dof, double floor2) {
+  if (Chi2(lin, floor2) <= dof) return floor2;
+  double lo = floor2, hi = std::max(1.0, floor2);
+  while (Chi2(lin, hi) > dof && hi < 1e8) hi *= 4.0;
+  for (int i = 0; i < 50; ++i) {
+    const double mid = std::sqrt(lo * hi);
+    (Chi2(lin, mid) > dof ? lo : hi) = mid;
+  }
+  return hi;
+}
+
+bool Solve(const std::vector<PositionObservation>& obs, const std::vector<Linearised>& lin, const CameraModel& camera,
+           double sigma2, const ReprojectionPositionOptions& options, Eigen::Vector3d& X) {
+  ceres::Problem::Options problem_options;
+  ceres::Problem problem(problem_options);
+  double x[3] = {X.x(), X.y(), X.z()};
+  int blocks = 0;
+  for (size_t i = 0; i < obs.size(); ++i) {
+    if (!lin[i].ok) continue;
+    const Eigen::Matrix2d S = sigma2 * Eigen::Matrix2d::Identity() + lin[i].pose_part;
+    // S^-1 = L^T L with L = chol(S)^-1 (lower): whitened residual L e.
+    const Eigen::Matrix2d chol = S.llt().matrixL();
+    const Eigen::Matrix2d L = chol.inverse();
+    problem.AddResidualBlock(
+        new ceres::AutoDiffCostFunction<CentreCost, 2, 3>(new CentreCost(camera, obs[i].T_camera_world, obs[i].pixel, L)),
+        new ceres::HuberLoss(options.huber), x);
+    ++blocks;
+  }
+  if (blocks < 2) return false;
+  ceres::Solver::Options solver;
+  solver.linear_solver_type = ceres::DENSE_QR;
+  solver.max_num_iterations = options.max_iterations;
+  solver.num_threads = 1;
+  solver.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver, &problem, &summary);
+  if (!summary.IsSolutionUsable()) return false;
+  const Eigen::Vector3d next(x[0], x[1], x[2]);
+  if (!next.allFinite()) return false;
+  X = next;
+  return true;
+}
+
+std::vector<Linearised> LineariseAll(const std::vector<PositionObservation>& obs, const CameraModel& camera,
+                                     const Eigen::Vector3d& X) {
+  std::vector<Linearised> lin;
+  lin.reserve(obs.size());
+  for (const PositionObservation& o : obs) lin.push_back(Linearise(o, camera, X));
+  return lin;
+}
+
+}  // namespace
+
+ReprojectionPositionResult EstimatePositionByReprojection(const std::vector<PositionObservation>& obs,
+                                                          const CameraModel& camera, const Eigen::Vector3d& initial,
+                                                          const ReprojectionPositionOptions& options) {
+  options.Check();
+  ReprojectionPositionResult result;
+  result.observations = static_cast<int>(obs.size());
+  if (obs.size() < 2 || !initial.allFinite()) return result;
+  Eigen::Vector3d X = initial;
+  const double floor2 = options.min_sigma_px * options.min_sigma_px;
+  // Calibrate sigma_c at the start, solve, recalibrate at the solution and solve again.
+  double sigma2 = 0.25;
+  for (int round = 0; round < 2; ++round) {
+    std::vector<Linearised> lin = LineariseAll(obs, camera, X);
+    int used = 0;
+    for (const Linearised& l : lin) used += l.ok;
+    if (used < 2) return result;
+    sigma2 = CalibrateSigma2(lin, 2.0 * used - 3.0, floor2);
+    if (!Solve(obs, lin, camera, sigma2, options, X)) return result;
+  }
+  std::vector<Linearised> lin = LineariseAll(obs, camera, X);
+  int used = 0;
+  for (const Linearised& l : lin) used += l.ok;
+  if (used < 2) return result;
+  sigma2 = CalibrateSigma2(lin, 2.0 * used - 3.0, floor2);
+
+  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d centre_part = Eigen::Matrix3d::Zero();  // sum J^T W sigma_c^2 W J
+  Eigen::Matrix<double, 3, 6> common = Eigen::Matrix<double, 3, 6>::Zero();  // sum J^T W J_pose L_pose
+  std::vector<Eigen::Vector2d> whitened;
+  double sum_sq = 0.0;
+  for (size_t i = 0; i < lin.size(); ++i) {
+    const Linearised& l = lin[i];
+    if (!l.ok) continue;
+    const Eigen::Matrix2d S = sigma2 * Eigen::Matrix2d::Identity() + l.pose_part;
+    const Eigen::Matrix2d S_inv = S.inverse();
+    information += l.J_X.transpose() * S_inv * l.J_X;
+    centre_part += sigma2 * l.J_X.transpose() * S_inv * S_inv * l.J_X;
+    // A square root of the pose covariance (LDLT copes with a singular one).
+    const Eigen::SelfAdjointEigenSolver<Matrix6d> eig(obs[i].pose_covariance);
+    const Matrix6d root = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+    common += l.J_X.transpose() * S_inv * l.J_pose * root;
+    const Eigen::Matrix2d L = Eigen::Matrix2d(S.llt().matrixL()).inverse();
+    whitened.push_back(L * l.residual);
+    sum_sq += l.residual.squaredNorm();
+  }
+  const Eigen::LDLT<Eigen::Matrix3d> ldlt(information);
+  if (ldlt.info() != Eigen::Success) return result;
+  Eigen::Matrix3d covariance = ldlt.solve(Eigen::Matrix3d::Identity());
+  const Eigen::Matrix3d H_inv = covariance;
+
+  double inflation = 1.0;
+  const int m = static_cast<int>(whitened.size());
+  if (options.correlation_inflation && m > 3) {
+    // Autocorrelation of the whitened residuals (both components pooled), summed over lags
+    // while positive (the initial positive sequence), Bartlett-free.
+    double c0 = 0.0;
+    for (const Eigen::Vector2d& w : whitened) c0 += w.squaredNorm();
+    if (c0 > 0.0) {
+      double sum = 0.0;
+      for (int k = 1; k <= std::min(options.max_lag, m - 1); ++k) {
+        double ck = 0.0;
+        for (int i = 0; i + k < m; ++i) ck += whitened[i].dot(whitened[i + k]);
+        const double rho = ck / c0;
+        if (rho <= 0.0) break;
+        sum += rho;
+      }
+      inflation = std::clamp(1.0 + 2.0 * sum, 1.0, static_cast<double>(m));
+    }
+  }
+  if (options.pose_errors_correlated) {
+    // Sandwich: the centre noise independent per frame (inflated by its autocorrelation), the
+    // pose errors one common perturbation in whitened pose coordinates.
+    covariance = inflation * H_inv * centre_part * H_inv + H_inv * common * common.transpose() * H_inv;
+  } else {
+    covariance *= inflation;
+  }
+  covariance = 0.5 * (covariance + covariance.transpose());
+  if (!covariance.allFinite() || !X.allFinite()) return result;
+  result.valid = true;
+  result.position = X;
+  result.covariance = covariance;
+  result.sigma_px = std::sqrt(sigma2);
+  result.inflation = inflation;
+  result.rms_px = std::sqrt(sum_sq / std::max(1, m));
+  return result;
+}
+
+}  // namespace yardstick

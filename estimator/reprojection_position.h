@@ -1,0 +1,60 @@
+#pragma once
+
+// An inventory code's world position by minimising the reprojection error of its centre over
+// all kept frames (Ceres, Huber loss), started from the O(n) ray estimate, with a 3x3
+// covariance that carries each frame's ground-code pose uncertainty: each observation's
+// residual is whitened by its own 2x2 covariance sigma_c^2 I + J_pose Sigma_pose J_pose^T.
+// sigma_c (the centre's pixel noise) is calibrated on the data: chosen so that the whitened
+// chi-square equals its degrees of freedom. Ceres lives in the .cc only.
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/camera.h"
+#include "core/pose.h"
+#include "estimator/pose_refinement.h"
+
+namespace yardstick {
+
+struct PositionObservation {
+  Pose T_camera_world = Pose::Identity();   // the frame's camera pose
+  Eigen::Vector2d pixel = Eigen::Vector2d::Zero();  // raw pixel of the code's centre
+  // Covariance of the pose perturbation (pose_refinement.h convention) of T_camera_marker,
+  // where T_camera_world = T_camera_marker T_marker_world; zero when unknown.
+  Matrix6d pose_covariance = Matrix6d::Zero();
+  Pose T_marker_world = Pose::Identity();
+};
+
+struct ReprojectionPositionOptions {
+  double huber = 2.5;           // Huber scale on the whitened residual (standard deviations)
+  int max_iterations = 25;
+  double min_sigma_px = 0.02;   // floor of the calibrated centre noise
+  // Scale the covariance by the residuals' autocorrelation over the frame sequence
+  // (1 + 2 sum_k rho_k): neighbouring frames share errors, so n frames are worth fewer.
+  bool correlation_inflation = true;
+  int max_lag = 30;
+  // The ground-code pose errors of a flight are treated as fully correlated between frames
+  // (the same code seen from nearly the same place under the same blur errs the same way):
+  // their share of the covariance then does not shrink with the number of frames. False:
+  // independent per frame (as the whitening alone assumes).
+  bool pose_errors_correlated = false;
+  void Check() const;  // throws InputError naming the field
+};
+
+struct ReprojectionPositionResult {
+  bool valid = false;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  double sigma_px = 0.0;            // calibrated centre noise
+  double inflation = 1.0;           // the autocorrelation factor applied
+  double rms_px = 0.0;              // raw-pixel RMS residual
+  int observations = 0;
+};
+
+// Observations in frame order (the autocorrelation reads them as a sequence).
+ReprojectionPositionResult EstimatePositionByReprojection(const std::vector<PositionObservation>& observations,
+                                                          const CameraModel& camera, const Eigen::Vector3d& initial,
+                                                          const ReprojectionPositionOptions& options);
+
+}  // namespace yardstick

@@ -1,0 +1,98 @@
+// `yardstick train` end to end on a few freshly generated images: a few steps lower the Dice
+// loss, the export writes MODEL.onnx + MODEL.json, cv::dnn runs it through `model:`, and
+// --resume continues from the checkpoint. CI never trains more than this.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <regex>
+#include <sstream>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "core/json_io.h"
+#include "estimator/segmenter.h"
+#include "tests/cli_runner.h"
+
+namespace fs = std::filesystem;
+
+namespace yardstick {
+namespace {
+
+// Exit code of `yardstick ARGS` with stdout and stderr into `log`.
+int RunYardstickLogged(const std::string& args, const fs::path& log) {
+  const std::string command = std::string(YARDSTICK_BINARY) + " " + args + " >" + log.string() + " 2>&1";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// The losses of the "step N loss X" lines, in order.
+std::vector<double> Losses(const std::string& log) {
+  static const std::regex kLine(R"(^step (\d+) loss ([0-9.]+))");
+  std::vector<double> losses;
+  std::istringstream in(log);
+  std::string line;
+  std::smatch m;
+  while (std::getline(in, line)) {
+    if (std::regex_search(line, m, kLine)) losses.push_back(std::stod(m[2]));
+  }
+  return losses;
+}
+
+class TrainCliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() / ("yardstick_train_cli_" + std::to_string(::getpid()));
+    fs::create_directories(root_);
+  }
+  void TearDown() override { fs::remove_all(root_); }
+  fs::path root_;
+};
+
+TEST_F(TrainCliTest, FewStepsLowerTheLossAndExportRunsInCvDnn) {
+  const fs::path ds = root_ / "ds";
+  ASSERT_EQ(RunYardstick("generate --quiet --split 3,1,0 --seed 31 --size 256 --codes-per-image 1-2 --jobs 2 --out " +
+                         ds.string()),
+            0);
+  const fs::path model = root_ / "m";
+  const std::string common = "train --dataset " + ds.string() + " --out " + model.string() +
+                             " --arch unet --width 4 --depth 2 --seed 3 --threads 2 --crop 128 --batch 4 --lr 0.01"
+                             " --lr-final 0.01 --log-every 1 --val-images 1 --steps-per-epoch 15";
+  const fs::path log = root_ / "train.log";
+  ASSERT_EQ(RunYardstickLogged(common + " --steps 30", log), 0) << ReadText(log);
+  const std::vector<double> losses = Losses(ReadText(log));
+  ASSERT_EQ(losses.size(), 30u) << ReadText(log);
+  const double first = (losses[0] + losses[1] + losses[2]) / 3;
+  const double last = (losses[27] + losses[28] + losses[29]) / 3;
+  EXPECT_LT(last, first - 0.02) << ReadText(log);
+
+  // The sidecar records how it was made; cv::dnn runs the export through `model:`.
+  const Json sidecar = ReadJsonFile(model.string() + ".json");
+  EXPECT_EQ(sidecar["format"], "yardstick-segmenter");
+  EXPECT_EQ(sidecar["arch"], "unet");
+  EXPECT_EQ(sidecar["seed"], 3);
+  EXPECT_EQ(sidecar["training"]["steps"], 30);
+  EXPECT_EQ(sidecar["training"]["history"].size(), 2u);
+  EXPECT_TRUE(sidecar["dataset"]["manifest"].contains("sha256"));
+  const auto segmenter = MakeSegmenter("model:" + model.string() + ".json", {});
+  Frame frame;
+  frame.image = cv::imread((ds / "train" / "images" / "000000.png").string(), cv::IMREAD_COLOR);
+  const cv::Mat mask = segmenter->Segment(frame);
+  EXPECT_EQ(mask.size(), frame.image.size());
+  EXPECT_EQ(mask.type(), CV_8UC1);
+
+  // --resume continues at the checkpoint's step.
+  ASSERT_EQ(RunYardstickLogged(common + " --steps 32 --resume", log), 0) << ReadText(log);
+  EXPECT_NE(ReadText(log).find("resumed from"), std::string::npos);
+  EXPECT_EQ(Losses(ReadText(log)).size(), 2u) << ReadText(log);
+
+  // Bad input exits 2: a dataset without train/, an unknown architecture.
+  EXPECT_EQ(RunYardstick("train --dataset " + (root_ / "none").string() + " --out " + model.string()), 2);
+  EXPECT_EQ(RunYardstick("train --dataset " + ds.string() + " --arch resnet --out " + model.string()), 2);
+}
+
+}  // namespace
+}  // namespace yardstick
