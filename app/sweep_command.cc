@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -18,8 +19,8 @@
 #include "estimator/position_estimator.h"
 #include "estimator/segmenter.h"
 #include "eval/score.h"
-#include "eval/sweep_config.h"
 #include "eval/report_plots.h"
+#include "eval/sweep_config.h"
 #include "eval/sweep_results.h"
 #include "renderer/frame_renderer.h"
 #include "renderer/render_pipeline.h"
@@ -176,12 +177,16 @@ int RunMerge(const SweepFlags& flags) {
                     std::string_view(reinterpret_cast<const char*>(plot.png.data()), plot.png.size()));
     plot_names += ", " + plot.file_name;
   }
-  std::printf("%-6s %-40s %-9s %-6s %7s %10s %10s %22s\n", "cell", "params", "keypoints", "pnp", "trials", "located", "mean (m)", "95% CI (m)");
+  std::printf("%-6s %-40s %-6s %-9s %-6s %7s %10s %10s %22s %10s\n", "cell", "params", "method", "keypoints", "pnp", "trials",
+              "located", "mean (m)", "95% CI (m)", "in 95% ell");
   for (const Json& cell : merged.summary["cells"]) {
-    std::printf("%-6d %-40s %-9s %-6s %7d %9.1f%% %10.4f   [%.4f, %.4f]\n", cell["cell"].get<int>(), cell["params"].dump().c_str(),
+    const bool has_coverage = cell.contains("coverage_95") && cell["coverage_95"].is_number();
+    const std::string coverage = has_coverage ? std::to_string(static_cast<int>(std::lround(100.0 * cell["coverage_95"].get<double>()))) + "%" : "-";
+    std::printf("%-6d %-40s %-6s %-9s %-6s %7d %9.1f%% %10.4f   [%.4f, %.4f] %10s\n", cell["cell"].get<int>(),
+                cell["params"].dump().c_str(), cell.value("method", std::string("paper")).c_str(),
                 cell["keypoints"].get<std::string>().c_str(), cell["pnp"].get<std::string>().c_str(), cell["trials"].get<int>(),
                 100.0 * cell["located_fraction"].get<double>(), cell["mean_of_mean_error_m"].get<double>(),
-                cell["ci95_m"][0].get<double>(), cell["ci95_m"][1].get<double>());
+                cell["ci95_m"][0].get<double>(), cell["ci95_m"][1].get<double>(), coverage.c_str());
   }
   std::printf("merged %zu rows -> %s/results.jsonl, summary.json%s\n", merged.rows.size(), flags.merge_dir.c_str(),
               plot_names.c_str());

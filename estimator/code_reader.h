@@ -23,6 +23,7 @@ struct CodeReaderOptions {
   PatternPointOptions pattern_points;
   void Check() const;
 };
-std::optional<CodeDetection> ReadCode(const cv::Mat& gray, const ImageQuad& quad, const CodeReaderOptions& options = {});
+std::optional<CodeDetection> ReadCode(const cv::Mat& gray, const ImageQuad& quad,
+                                      const CodeReaderOptions& options = {});
 
 }  // namespace yardstick

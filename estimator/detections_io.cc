@@ -89,7 +89,8 @@ class Reader {
       p.module = {Number(e[0], item + "[0]"), Number(e[1], item + "[1]")};
       for (int k = 0; k < 2; ++k) {
         if (p.module[k] < kMinModuleCoordinate || p.module[k] > kMaxModuleCoordinate) {
-          Fail(item + "[" + std::to_string(k) + "]", "= " + std::to_string(p.module[k]) + " is not a module coordinate of the symbol or its quiet zone");
+          Fail(item + "[" + std::to_string(k) + "]",
+               "= " + std::to_string(p.module[k]) + " is not a module coordinate of the symbol or its quiet zone");
         }
       }
       p.pixel = {Number(e[2], item + "[2]"), Number(e[3], item + "[3]")};

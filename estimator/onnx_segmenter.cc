@@ -21,6 +21,9 @@ void OnnxSegmenterOptions::Check() const {
   if (multiple < 1) throw InputError(name + ": input multiple " + std::to_string(multiple) + ": must be >= 1");
   if (!(threshold > 0 && threshold < 1)) throw InputError(name + ": threshold " + std::to_string(threshold) + ": expected (0, 1)");
   if (max_side < 0) throw InputError(name + ": max_side " + std::to_string(max_side) + ": must be >= 0");
+  if (min_component_px < 0) {
+    throw InputError(name + ": min_component_px " + std::to_string(min_component_px) + ": must be >= 0");
+  }
 }
 
 namespace {
@@ -157,7 +160,25 @@ class OnnxSegmenter final : public Segmenter {
     }
     cv::Mat mask;
     cv::compare(full, options_.threshold, mask, cv::CMP_GT);
+    if (options_.min_component_px > 0) DropSmallComponents(mask);
     return mask;
+  }
+
+  void DropSmallComponents(cv::Mat& mask) const {
+    cv::Mat labels, stats, centroids;
+    const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+    std::vector<uchar> keep(n, 255);
+    keep[0] = 0;
+    bool any = false;
+    for (int i = 1; i < n; ++i) {
+      if (stats.at<int>(i, cv::CC_STAT_AREA) < options_.min_component_px) keep[i] = 0, any = true;
+    }
+    if (!any) return;
+    for (int y = 0; y < mask.rows; ++y) {
+      const int* l = labels.ptr<int>(y);
+      uchar* m = mask.ptr<uchar>(y);
+      for (int x = 0; x < mask.cols; ++x) m[x] = keep[l[x]];
+    }
   }
 
   OnnxSegmenterOptions options_;
@@ -194,6 +215,7 @@ OnnxSegmenterOptions ReadModelSidecar(const fs::path& json_path) {
   options.multiple = Integer(input, "multiple", json_path, "input.");
   options.threshold = Number(sidecar, "threshold", json_path);
   options.max_side = Integer(sidecar, "max_side", json_path);
+  if (sidecar.contains("min_component_px")) options.min_component_px = Integer(sidecar, "min_component_px", json_path);
   options.name = "model:" + json_path.string();
   try {
     options.Check();

@@ -21,6 +21,9 @@ struct OnnxSegmenterOptions {
   // Frames whose long side exceeds this are segmented at that long side and the probability
   // map is up-sampled (bilinear) and thresholded at full resolution. 0 = always full size.
   int max_side = 0;
+  // Connected components of the mask smaller than this (full-resolution pixels) are dropped:
+  // speckle on textured floors, far below a readable code (60 px side = 3,600 px). 0 = keep all.
+  int min_component_px = 0;
   std::string name;  // what name() returns: the --segmenter spec
   void Check() const;
 };

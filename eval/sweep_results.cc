@@ -10,43 +10,101 @@
 #include "eval/score.h"
 
 namespace yardstick {
+namespace {
+
+// (method, keypoints, pnp): one estimator setting of a trial.
+using Setting = std::tuple<std::string, std::string, std::string>;
+
+Setting SettingOf(const Json& row) {
+  return Setting(SweepRowMethod(row), row.at("keypoints").get<std::string>(), row.at("pnp").get<std::string>());
+}
+
+std::string Describe(const Setting& s) {
+  return "method " + std::get<0>(s) + ", keypoints " + std::get<1>(s) + ", pnp " + std::get<2>(s);
+}
+
+// Shard lines are input: a row without a field it needs is bad input, not a crash.
+void CheckRow(const Json& row, size_t index) {
+  const auto where = [&] {
+    return "sweep merge: result row " + std::to_string(index + 1) +
+           (row.is_object() && row.contains("trial") ? " (trial " + row.at("trial").dump() + ")" : std::string());
+  };
+  if (!row.is_object()) throw InputError(where() + " is not a JSON object");
+  const auto need = [&](const char* field, bool ok) {
+    if (!row.contains(field)) throw InputError(where() + ": field '" + field + "' is missing");
+    if (!ok) throw InputError(where() + ": field '" + field + "' has the wrong type: " + row.at(field).dump());
+  };
+  for (const char* field : {"trial", "trials_total", "cell", "codes", "located"}) {
+    need(field, row.contains(field) && row.at(field).is_number_integer());
+  }
+  for (const char* field : {"keypoints", "pnp"}) need(field, row.contains(field) && row.at(field).is_string());
+  need("params", row.contains("params") && row.at("params").is_object());
+  if (row.at("located").get<int>() > 0) need("mean_m", row.contains("mean_m") && row.at("mean_m").is_number());
+  if (row.contains("method") && !row.at("method").is_string()) need("method", false);
+  for (const char* field : {"with_covariance", "inside_95"}) {
+    if (row.contains(field) && !row.at(field).is_number_integer()) need(field, false);
+  }
+}
+
+}  // namespace
+
+std::string SweepRowMethod(const Json& row) {
+  return row.contains("method") ? row.at("method").get<std::string>() : std::string("paper");
+}
 
 MergedSweep MergeSweepRows(std::vector<Json> rows) {
-  using Key = std::tuple<int, std::string, std::string>;
-  const auto key = [](const Json& r) {
-    return Key(r.at("trial").get<int>(), r.at("keypoints").get<std::string>(), r.at("pnp").get<std::string>());
-  };
-  std::sort(rows.begin(), rows.end(), [&](const Json& a, const Json& b) { return key(a) < key(b); });
   if (rows.empty()) throw InputError("sweep merge: no result rows in the shards");
+  for (size_t i = 0; i < rows.size(); ++i) CheckRow(rows[i], i);
+  using Key = std::tuple<int, Setting>;
+  const auto key = [](const Json& r) { return Key(r.at("trial").get<int>(), SettingOf(r)); };
+  // Ties (repeated keys) are refused below, so the order does not depend on the shards' order.
+  std::sort(rows.begin(), rows.end(), [&](const Json& a, const Json& b) { return key(a) < key(b); });
   const int trials = rows.front().at("trials_total").get<int>();
   std::set<Key> seen;
-  std::set<int> trial_indices;
+  std::map<Setting, std::set<int>> trials_of;
   for (const Json& r : rows) {
-    if (!seen.insert(key(r)).second) {
-      throw InputError("sweep merge: trial " + std::to_string(std::get<0>(key(r))) + " appears in more than one shard");
+    const Key k = key(r);
+    const int t = std::get<0>(k);
+    if (r.at("trials_total").get<int>() != trials) {
+      throw InputError("sweep merge: trial " + std::to_string(t) + " says the sweep has " + r.at("trials_total").dump() +
+                       " trials, other rows " + std::to_string(trials) + " (shards of different sweeps?)");
     }
-    trial_indices.insert(r.at("trial").get<int>());
+    if (t < 0 || t >= trials) {
+      throw InputError("sweep merge: trial " + std::to_string(t) + " is outside the sweep's " + std::to_string(trials) + " trials");
+    }
+    if (!seen.insert(k).second) {
+      throw InputError("sweep merge: trial " + std::to_string(t) + " (" + Describe(std::get<1>(k)) +
+                       ") appears more than once in the shards");
+    }
+    trials_of[std::get<1>(k)].insert(t);
   }
-  for (int t = 0; t < trials; ++t) {
-    if (!trial_indices.count(t)) {
-      throw InputError("sweep merge: trial " + std::to_string(t) + " of " + std::to_string(trials) +
-                       " is missing (run its shard, then merge again)");
+  for (const auto& [setting, present] : trials_of) {
+    for (int t = 0; t < trials; ++t) {
+      if (!present.count(t)) {
+        throw InputError("sweep merge: trial " + std::to_string(t) + " of " + std::to_string(trials) + " is missing for " +
+                         Describe(setting) + " (run its shard, then merge again)");
+      }
     }
   }
-  // Aggregate per cell in cell order.
-  using CellKey = std::tuple<int, std::string, std::string>;
+  // Aggregate per cell in cell order, then per setting.
+  using CellKey = std::tuple<int, Setting>;
   std::map<CellKey, std::vector<const Json*>> cells;
-  for (const Json& r : rows) {
-    cells[CellKey(r.at("cell").get<int>(), r.at("keypoints").get<std::string>(), r.at("pnp").get<std::string>())].push_back(&r);
-  }
+  for (const Json& r : rows) cells[CellKey(r.at("cell").get<int>(), SettingOf(r))].push_back(&r);
   Json summary = Json::array();
   for (const auto& [cell_key, members] : cells) {
     std::vector<double> means;
-    int located = 0, codes = 0;
+    int located = 0, codes = 0, with_covariance = 0, inside_95 = 0;
+    bool counts_coverage = true;
     for (const Json* r : members) {
       located += r->at("located").get<int>();
       codes += r->at("codes").get<int>();
       if (r->at("located").get<int>() > 0) means.push_back(r->at("mean_m").get<double>());
+      // Coverage only when every trial of the cell counts it: a partial sum would be a wrong share.
+      counts_coverage = counts_coverage && r->contains("with_covariance") && r->contains("inside_95");
+      if (counts_coverage) {
+        with_covariance += r->at("with_covariance").get<int>();
+        inside_95 += r->at("inside_95").get<int>();
+      }
     }
     const ErrorStats stats = ComputeErrorStats(means);
     std::vector<double> sorted = means;
@@ -59,21 +117,30 @@ MergedSweep MergeSweepRows(std::vector<Json> rows) {
       return sorted[lo] + (sorted[hi] - sorted[lo]) * (at - lo);
     };
     const double half_ci = means.size() > 1 ? 1.96 * stats.sd / std::sqrt(static_cast<double>(means.size())) : 0.0;
-    summary.push_back({{"cell", std::get<0>(cell_key)},
-                       {"params", members.front()->at("params")},
-                       {"keypoints", std::get<1>(cell_key)},
-                       {"pnp", std::get<2>(cell_key)},
-                       {"trials", static_cast<int>(members.size())},
-                       {"trials_with_estimates", static_cast<int>(means.size())},
-                       {"located_fraction", codes > 0 ? static_cast<double>(located) / codes : 0.0},
-                       {"mean_of_mean_error_m", stats.mean},
-                       {"sd_m", stats.sd},
-                       {"median_m", stats.median},
-                       {"p5_m", quantile(0.05)},
-                       {"p95_m", quantile(0.95)},
-                       {"ci95_m", {stats.mean - half_ci, stats.mean + half_ci}}});
+    const auto& [method, keypoints, pnp] = std::get<1>(cell_key);
+    Json cell = {{"cell", std::get<0>(cell_key)},
+                 {"params", members.front()->at("params")},
+                 {"method", method},
+                 {"keypoints", keypoints},
+                 {"pnp", pnp},
+                 {"trials", static_cast<int>(members.size())},
+                 {"trials_with_estimates", static_cast<int>(means.size())},
+                 {"located_fraction", codes > 0 ? static_cast<double>(located) / codes : 0.0},
+                 {"mean_of_mean_error_m", stats.mean},
+                 {"sd_m", stats.sd},
+                 {"median_m", stats.median},
+                 {"p5_m", quantile(0.05)},
+                 {"p95_m", quantile(0.95)},
+                 {"ci95_m", {stats.mean - half_ci, stats.mean + half_ci}}};
+    if (counts_coverage) {
+      cell["with_covariance"] = with_covariance;
+      cell["inside_95"] = inside_95;
+      // null, not 0, when no located code carried a covariance: there is no share to report.
+      cell["coverage_95"] = with_covariance > 0 ? Json(static_cast<double>(inside_95) / with_covariance) : Json(nullptr);
+    }
+    summary.push_back(std::move(cell));
   }
-  return {std::move(rows), {{"format", "yardstick-sweep-summary"}, {"version", 1}, {"trials", trials}, {"cells", summary}}};
+  return {std::move(rows), {{"format", "yardstick-sweep-summary"}, {"version", 2}, {"trials", trials}, {"cells", summary}}};
 }
 
 }  // namespace yardstick

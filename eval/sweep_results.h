@@ -1,19 +1,26 @@
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "core/json_io.h"
 
 namespace yardstick {
 
-// `sweep merge`: rows of all shards, sorted by (trial, keypoints, pnp), checked complete (every
-// trial of the sweep exactly once), and aggregated per (cell, keypoints, pnp) over trials: mean,
-// SD, median, 5th and 95th percentiles and a 95% confidence interval of the mean of the trials'
-// mean errors, and the share of codes located. Throws InputError on missing or repeated trials.
+// `sweep merge`: rows of all shards, sorted by (trial, method, keypoints, pnp), checked complete
+// (every trial of the sweep exactly once per (method, keypoints, pnp) present), and aggregated
+// per (cell, method, keypoints, pnp) over trials: mean, SD, median, 5th and 95th percentiles and
+// a 95% confidence interval of the mean of the trials' mean errors, the share of codes located
+// and, where the rows count them, the share of covariance-carrying codes inside their 95%
+// ellipsoid. A row without `method` is the paper's (shards written before methods existed).
+// Throws InputError on missing or repeated trials and on rows that lack a field.
 struct MergedSweep {
   std::vector<Json> rows;
   Json summary;
 };
 MergedSweep MergeSweepRows(std::vector<Json> rows);
+
+// The row's `method`, "paper" when it has none.
+std::string SweepRowMethod(const Json& row);
 
 }  // namespace yardstick

@@ -27,9 +27,11 @@
 #include "core/pose.h"
 #include "eval/run_truth.h"
 #include "estimator/classical_segmenter.h"
+#include "estimator/code_reader.h"
 #include "estimator/frame_sources.h"
 #include "estimator/front_half.h"
 #include "estimator/pattern_points.h"
+#include "estimator/quad_fit.h"
 #include "estimator/segmenter.h"
 #include "synthetic_code_view.h"
 
@@ -199,30 +201,38 @@ void PrintPositions(const char* name, std::vector<double> e, size_t frames) {
               1000 * std::sqrt(ss / e.size()), 1000 * q(0.5), 1000 * q(0.95), 1000 * e.back());
 }
 
-// The reader's last homography, re-fitted from the four data-zone points, to time the locator alone.
-Eigen::Matrix3d DataZoneHomography(const CodeDetection& code) {
-  std::vector<cv::Point2f> sheet, image;
-  const auto zs = DataZoneInSheet();
-  for (int i = 0; i < 4; ++i) {
-    sheet.emplace_back(float(zs[i].x()), float(zs[i].y()));
-    image.emplace_back(float(code.datazone[i].x()), float(code.datazone[i].y()));
-  }
-  const cv::Mat h = cv::getPerspectiveTransform(sheet, image);
-  Eigen::Matrix3d out;
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) out(r, c) = h.at<double>(r, c);
-  }
-  return out;
-}
-
+// The front half's cost with and without pattern points: each frame's quads are read twice,
+// with and without locating them (the order alternating by frame), in thread CPU time.
 struct Cost {
-  double detect_s = 0.0, locate_s = 0.0;
+  double detect_s = 0.0, read_with_s = 0.0, read_without_s = 0.0;
   size_t frames = 0, codes = 0;
+
+  void Measure(const Frame& frame, const Segmenter& segmenter) {
+    const double start = ThreadSeconds();
+    const FrameDetections detections = DetectCodes(frame, segmenter);
+    detect_s += ThreadSeconds() - start;
+    codes += detections.codes.size();
+    cv::Mat gray;
+    cv::cvtColor(frame.image, gray, cv::COLOR_BGR2GRAY);
+    const QuadFitResult quads = FitQuads(segmenter.Segment(frame));
+    CodeReaderOptions with, without;
+    without.locate_pattern_points = false;
+    for (int pass = 0; pass < 2; ++pass) {
+      const bool locate = (pass == 0) == (frames % 2 == 0);
+      const double t0 = ThreadSeconds();
+      for (const ImageQuad& quad : quads.quads) (void)ReadCode(gray, quad, locate ? with : without);
+      (locate ? read_with_s : read_without_s) += ThreadSeconds() - t0;
+    }
+    ++frames;
+  }
+
   void Print() const {
-    std::printf("\n  cost (thread CPU time): front half %.2f ms per frame, %.1f codes per frame; locator %.3f ms per code, "
-                "%.1f%% of the front half\n",
-                frames ? 1000 * detect_s / frames : 0.0, frames ? double(codes) / frames : 0.0,
-                codes ? 1000 * locate_s / codes : 0.0, detect_s > 0 ? 100.0 * locate_s / detect_s : 0.0);
+    const double locate_s = read_with_s - read_without_s;
+    const double before_s = detect_s - locate_s;
+    std::printf("\n  front-half cost (thread CPU time, one thread): %.1f ms per frame with pattern points, %.1f without "
+                "(+%.1f%%); %.3f ms per decoded code\n",
+                frames ? 1000 * detect_s / frames : 0.0, frames ? 1000 * before_s / frames : 0.0,
+                before_s > 0 ? 100.0 * locate_s / before_s : 0.0, codes ? 1000 * locate_s / codes : 0.0);
   }
 };
 
@@ -243,21 +253,14 @@ int RunFolder(const std::string& run, int max_frames, const std::string& spec) {
                                          "pattern off lines 2/8/20"};
   size_t ground_frames = 0;
   Frame frame;
-  while (static_cast<int>(cost.frames) < max_frames && source->Next(&frame)) {
-    const double start = ThreadSeconds();
+  int frames = 0;
+  while (frames++ < max_frames && source->Next(&frame)) {
+    cost.Measure(frame, *segmenter);
     const FrameDetections detections = DetectCodes(frame, *segmenter);
-    cost.detect_s += ThreadSeconds() - start;
-    ++cost.frames;
-    cv::Mat gray;
-    cv::cvtColor(frame.image, gray, cv::COLOR_BGR2GRAY);
     if (detections.frame_index < 0 || detections.frame_index >= static_cast<int>(trajectory.size())) continue;
     const Pose& T_world_camera = trajectory[detections.frame_index].T_world_camera;
     const Pose T_camera_world = T_world_camera.inverse();
     for (const CodeDetection& code : detections.codes) {
-      const double locate_start = ThreadSeconds();
-      (void)LocatePatternPoints(gray, DataZoneHomography(code));
-      cost.locate_s += ThreadSeconds() - locate_start;
-      ++cost.codes;
       auto it = by_payload.find(code.payload);
       if (it == by_payload.end()) continue;
       const TruthMarker& m = *it->second;
@@ -300,8 +303,8 @@ int RunFolder(const std::string& run, int max_frames, const std::string& spec) {
       solve(sets[5], pattern_obj, pattern_px, false);
     }
   }
-  std::printf("pattern_points_bench: %s, %zu frames, segmenter %s, codes matched to markers.json by payload\n", run.c_str(),
-              cost.frames, spec.c_str());
+  std::printf("pattern_points_bench: %s, %zu frames, segmenter %s, codes matched to markers.json by payload\n",
+              run.c_str(), cost.frames, spec.c_str());
   tally.PrintTable();
   cost.Print();
   std::printf("\n  ground-code IPPE: drone position error vs groundtruth.txt (mm)\n  %-30s %9s  %7s %7s %7s %7s %7s\n",
@@ -331,17 +334,11 @@ int Synthetic(int views, double blur, double noise) {
     const testing::CodeView view = testing::MakeCodeView(payload, corners, blur, noise, 100 + i);
     Frame frame;
     cv::cvtColor(view.gray, frame.image, cv::COLOR_GRAY2BGR);
-    const double start = ThreadSeconds();
+    cost.Measure(frame, segmenter);
     const FrameDetections detections = DetectCodes(frame, segmenter);
-    cost.detect_s += ThreadSeconds() - start;
-    ++cost.frames;
     for (const CodeDetection& code : detections.codes) {
       if (code.payload != payload) continue;
       ++decoded;
-      const double locate_start = ThreadSeconds();
-      (void)LocatePatternPoints(view.gray, DataZoneHomography(code));
-      cost.locate_s += ThreadSeconds() - locate_start;
-      ++cost.codes;
       tally.Add(code, [&](double u, double v) {
         const cv::Vec3d q = view.image_from_sheet * cv::Vec3d(u, v, 1.0);
         return Eigen::Vector2d(q[0] / q[2], q[1] / q[2]);

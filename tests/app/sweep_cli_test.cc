@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -59,6 +61,42 @@ TEST_F(SweepCliTest, TwoShardsThroughGnuParallelMergeToTheOneProcessRun) {
     EXPECT_EQ(cell["trials"], 2);
     EXPECT_GT(cell["located_fraction"].get<double>(), 0.5);
   }
+}
+
+// The paper's method and the best one with the same keypoints and solver: separate rows and
+// summary cells keyed by `method`, the best one's with its covariance coverage.
+TEST_F(SweepCliTest, TwoMethodsWithTheSameKeypointsAndSolverMerge) {
+  const fs::path config = root_ / "methods.yaml", out = root_ / "methods";
+  std::ofstream(config) << "name: methods\nseed: 4\nscene: " << YARDSTICK_SOURCE_DIR
+                        << "/scenes/test_estimate.yaml\ntrials_per_cell: 2\nscene_overrides:\n  frames: 6\n"
+                        << "grid:\n  sensor.noise_sigma: [1]\nestimator:\n  keypoints: [patterns]\n  pnp: [ippe]\n"
+                        << "  methods: [paper, best]\n";
+  ASSERT_EQ(RunYardstick("sweep --quiet --jobs 1 --config " + config.string() + " --out " + out.string()), 0);
+  ASSERT_EQ(RunYardstick("sweep merge " + out.string()), 0);
+  std::istringstream results(ReadText(out / "results.jsonl"));
+  std::vector<std::string> methods;
+  for (std::string line; std::getline(results, line);) {
+    const Json row = Json::parse(line);
+    EXPECT_EQ(row["keypoints"], "patterns");
+    EXPECT_EQ(row["pnp"], "ippe");
+    EXPECT_LE(row["inside_95"].get<int>(), row["with_covariance"].get<int>());
+    methods.push_back(row["method"].get<std::string>());
+  }
+  EXPECT_EQ(methods, (std::vector<std::string>{"best", "paper", "best", "paper"}));
+  const Json summary = ReadJsonFile(out / "summary.json");
+  ASSERT_EQ(summary["cells"].size(), 2u);
+  EXPECT_EQ(summary["cells"][0]["method"], "best");
+  EXPECT_EQ(summary["cells"][1]["method"], "paper");
+  for (const Json& cell : summary["cells"]) {
+    EXPECT_EQ(cell["trials"], 2);
+    EXPECT_GT(cell["located_fraction"].get<double>(), 0.5);
+  }
+  // The best method gives every located code a covariance; its coverage is a share of them.
+  const Json& best = summary["cells"][0];
+  EXPECT_GT(best["with_covariance"].get<int>(), 0);
+  EXPECT_GE(best["coverage_95"].get<double>(), 0.0);
+  EXPECT_LE(best["coverage_95"].get<double>(), 1.0);
+  EXPECT_TRUE(fs::exists(out / "plot_sensor.noise_sigma.png"));
 }
 
 TEST_F(SweepCliTest, BadInputExitsTwo) {

@@ -55,7 +55,9 @@ TEST(DetectionsIoTest, RoundTripIsBitExact) {
         first = false;
         continue;
       }
-      for (int k = 0; k < 40; ++k) code.pattern_points.push_back({Eigen::Vector2d(-0.5 + k % 29, 6.5), Eigen::Vector2d(pixel(rng), pixel(rng))});
+      for (int k = 0; k < 40; ++k) {
+        code.pattern_points.push_back({Eigen::Vector2d(-0.5 + k % 29, 6.5), Eigen::Vector2d(pixel(rng), pixel(rng))});
+      }
     }
   }
   const std::string path = TempPath("roundtrip.jsonl");
@@ -199,7 +201,8 @@ TEST(DetectionsIoTest, NonFiniteNumbersAreNotWritten) {
   frame.codes.push_back(code);
   EXPECT_THROW(FrameDetectionsToJson(frame), std::invalid_argument);
   frame.codes[0].centre = Eigen::Vector2d::Zero();
-  frame.codes[0].pattern_points.push_back({Eigen::Vector2d(0.5, 0.5), Eigen::Vector2d(std::numeric_limits<double>::infinity(), 0)});
+  frame.codes[0].pattern_points.push_back(
+      {Eigen::Vector2d(0.5, 0.5), Eigen::Vector2d(std::numeric_limits<double>::infinity(), 0)});
   EXPECT_THROW(FrameDetectionsToJson(frame), std::invalid_argument);
 }
 

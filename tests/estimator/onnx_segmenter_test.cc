@@ -97,6 +97,17 @@ TEST_F(OnnxSegmenterTest, LargeFramesAreSegmentedAtReducedSizeAndMatchFullSize) 
   EXPECT_GE(CompareMasks(mask, truth_large).iou, 0.85);
 }
 
+TEST_F(OnnxSegmenterTest, SmallComponentsAreDropped) {
+  OnnxSegmenterOptions options = ReadModelSidecar(kShippedModel);
+  Frame frame;
+  frame.image = cv::imread((test_split() / "images" / "000002.png").string(), cv::IMREAD_COLOR);
+  options.min_component_px = 0;
+  const cv::Mat all = MakeOnnxSegmenter(options)->Segment(frame);
+  ASSERT_GT(cv::countNonZero(all), 0);
+  options.min_component_px = frame.image.rows * frame.image.cols + 1;  // larger than any component
+  EXPECT_EQ(cv::countNonZero(MakeOnnxSegmenter(options)->Segment(frame)), 0);
+}
+
 TEST_F(OnnxSegmenterTest, ConcurrentCallersGetTheSameMasks) {
   const auto segmenter = MakeSegmenter("model:" + kShippedModel.string(), {});
   std::vector<Frame> frames(4);
@@ -141,6 +152,10 @@ TEST_F(OnnxSegmenterTest, BadSpecsAreInputErrorsNamingTheFile) {
   j["threshold"] = 1.5;
   write(j);
   ExpectInputErrorNaming([&] { MakeSegmenter("model:" + bad.string(), {}); }, bad.string());
+  j = sidecar;
+  j["min_component_px"] = "many";
+  write(j);
+  ExpectInputErrorNaming([&] { MakeSegmenter("model:" + bad.string(), {}); }, "min_component_px");
   j = sidecar;
   j["onnx"] = (root_ / "gone.onnx").string();
   write(j);

@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
+#include "core/qr_symbol.h"
 #include "estimator/classical_segmenter.h"
 #include "estimator/front_half.h"
 #include "synthetic_code_view.h"
@@ -96,15 +97,28 @@ TEST(PatternPointsTest, AccurateUnderPerspectiveBlurAndNoise) {
     const View view = MakeView(kPayload, cases[i].corners, cases[i].blur, cases[i].noise, 7 + i);
     const std::vector<PatternPoint> points = LocatePatternPoints(view.gray, Perturbed(view.image_from_sheet, 0.4));
     const Stats s = Measure(view, points);
-    if (std::getenv("PP_DUMP")) {
-      for (const PatternPoint& p : points) {
-        const Eigen::Vector2d e = p.pixel - Truth(view, p.module);
-        std::printf("case %zu %-14s %5.1f %5.1f  %+6.3f %+6.3f\n", i, PatternPointKindName(*PatternPointKindOf(p.module)),
-                    p.module.x(), p.module.y(), e.x(), e.y());
-      }
-    }
     EXPECT_GE(s.found, 60u) << "case " << i;
     EXPECT_LT(s.max_error, 0.3) << "case " << i << ": worst " << s.worst;
+  }
+}
+
+TEST(PatternPointsTest, TheReEncodedSymbolHelpsOnlyWhenItIsTheOneInTheImage) {
+  const View view = MakeView(kPayload, {{300, 200}, {392, 214}, {380, 300}, {296, 290}}, 0.7, 2.0, 21);
+  const Eigen::Matrix3d h = Perturbed(view.image_from_sheet, 0.3);
+  const std::vector<PatternPoint> sampled = LocatePatternPoints(view.gray, h);
+  const QrSymbol right = EncodeQrSymbol(kPayload);
+  const std::vector<PatternPoint> encoded = LocatePatternPoints(view.gray, h, {}, &right);
+  // The encoded symbol knows every data module, so no timing corner is lost to a module of
+  // unsure colour.
+  EXPECT_GE(encoded.size(), sampled.size());
+  EXPECT_LT(Measure(view, encoded).max_error, 0.3) << Measure(view, encoded).worst;
+  // Another payload's symbol contradicts the image and is ignored: the same points as without.
+  const QrSymbol wrong = EncodeQrSymbol("YS1:I:SOMETHING-ELSE");
+  const std::vector<PatternPoint> ignored = LocatePatternPoints(view.gray, h, {}, &wrong);
+  ASSERT_EQ(ignored.size(), sampled.size());
+  for (size_t i = 0; i < sampled.size(); ++i) {
+    EXPECT_EQ(ignored[i].module, sampled[i].module);
+    EXPECT_EQ(ignored[i].pixel, sampled[i].pixel);
   }
 }
 

@@ -7,6 +7,11 @@ target_include_directories(eval_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/estimat
 # The segmentation test runs `yardstick generate` and `yardstick eval segmentation`.
 add_dependencies(eval_test yardstick)
 
+# `sweep merge`'s keys, completeness checks and aggregates on hand-made rows.
+yardstick_add_test(sweep_results_test
+  SOURCES sweep_results_test.cc
+  LIBS yardstick::eval yardstick::core)
+
 # `yardstick eval ablation` end to end on a small rendered run.
 if(TARGET yardstick::renderer_gl)
   yardstick_add_test(ablation_cli_test

@@ -47,6 +47,7 @@ def export(net, out, state):
         "output": "probability",
         "threshold": state["threshold"],
         "max_side": state["max_side"],
+        "min_component_px": state.get("min_component_px", 0),
         "command": state.get("command_first", state["command"]),
         "resumed_with": state["command"] if "command_first" in state else None,
         "seed": state["seed"],

@@ -40,6 +40,8 @@ def parse_args(argv):
                    help="written to the sidecar: inference segments frames whose long side exceeds this at that "
                         "long side (0 = always full size; default 720, or the checkpoint's with --export-only)")
     p.add_argument("--threshold", type=float, default=None, help="written to the sidecar (default 0.5)")
+    p.add_argument("--min-component-px", type=int, default=None,
+                   help="written to the sidecar: inference drops mask components smaller than this (default 0)")
     p.add_argument("--log-every", type=int, default=25, help="steps between loss lines")
     p.add_argument("--checkpoint-every", type=int, default=100, help="steps between checkpoints")
     p.add_argument("--init", default="", help="start from the weights of this checkpoint (a fine-tune; a new schedule)")
@@ -58,6 +60,8 @@ def parse_args(argv):
         raise data.InputError(f"--photometric {args.photometric}: expected 0 to 1")
     if args.max_side is not None and args.max_side < 0:
         raise data.InputError(f"--max-side {args.max_side}: must be >= 0")
+    if args.min_component_px is not None and args.min_component_px < 0:
+        raise data.InputError(f"--min-component-px {args.min_component_px}: must be >= 0")
     if args.threshold is not None and not 0.0 < args.threshold < 1.0:
         raise data.InputError(f"--threshold {args.threshold}: expected (0, 1)")
     if args.crop % (2 ** args.depth):
@@ -123,6 +127,8 @@ def run(argv):
             state["max_side"] = args.max_side
         if args.threshold is not None:
             state["threshold"] = args.threshold
+        if args.min_component_px is not None:
+            state["min_component_px"] = args.min_component_px
         net = models.build(state["arch"], state["width"], state["depth"])
         net.load_state_dict(state["model"])
         export.export(net, args.out, state)
@@ -156,6 +162,7 @@ def run(argv):
         "lr": args.lr, "lr_final": args.lr_final, "scale_min": args.scale_min, "photometric": args.photometric,
         "max_side": 720 if args.max_side is None else args.max_side,
         "threshold": 0.5 if args.threshold is None else args.threshold,
+        "min_component_px": args.min_component_px or 0,
         "dataset": {"path": os.path.abspath(args.dataset), "train_images": len(train_images),
                     "val_images_scored": len(val_images), "manifest": data.read_manifest(args.dataset)},
     }
