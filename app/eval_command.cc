@@ -189,7 +189,7 @@ void RegisterEvalCommand(CLI::App& app, CommandAction& action) {
   ablation->add_option("--run", ablation_flags->runs, "Run folders (errors are pooled over all)")->required()->expected(1, -1);
   ablation->add_option("--out", ablation_flags->out, "Report folder: ablation.md, ablation.csv, ablation.json, PNG plots")->required();
   ablation->add_option("--pnp", ablation_flags->pnp, "Comma-separated PnP solvers")->default_str("epnp,ippe");
-  ablation->add_option("--segmenter", ablation_flags->segmenter, "classical | oracle")->default_str("classical");
+  ablation->add_option("--segmenter", ablation_flags->segmenter, "classical | oracle | model:FILE | onnx:FILE")->default_str("classical");
   ablation->add_option("--dbscan-eps", ablation_flags->options.dbscan_eps, "DBSCAN radius, metres")->default_val(0.2);
   ablation->add_option("--dbscan-min-pts", ablation_flags->options.dbscan_min_pts, "DBSCAN minPts")->default_val(3);
   ablation->add_option("--jobs", ablation_flags->jobs, "Worker threads, 0 = all cores")->default_val(0);
@@ -203,7 +203,7 @@ void RegisterEvalCommand(CLI::App& app, CommandAction& action) {
                       "dataset split or a rendered run folder");
   segmentation->add_option("--dataset", seg_flags->dataset, "A generated split, DIR/test (images/, masks/, annotations.json)");
   segmentation->add_option("--run", seg_flags->run, "A run folder (frames/, masks/, frames.jsonl, markers.json)");
-  segmentation->add_option("--segmenter", seg_flags->segmenter, "classical | oracle")->default_str("classical");
+  segmentation->add_option("--segmenter", seg_flags->segmenter, "classical | oracle | model:FILE | onnx:FILE")->default_str("classical");
   segmentation->add_option("--out", seg_flags->out, "Report folder: segmentation.md, segmentation.json")->required();
   segmentation->add_option("--stride", seg_flags->options.stride, "Every N-th image or frame")->default_val(1);
   segmentation->add_option("--min-side", seg_flags->options.min_side_px,

@@ -30,7 +30,7 @@ class OnnxSegmenterTest : public ::testing::Test {
   static void SetUpTestSuite() {
     root_ = fs::temp_directory_path() / ("yardstick_onnx_segmenter_" + std::to_string(::getpid()));
     fs::create_directories(root_);
-    ASSERT_EQ(RunYardstick("generate --quiet --split 1,1,6 --seed 23 --jobs 2 --out " + (root_ / "ds").string()), 0);
+    ASSERT_EQ(RunYardstick("generate --quiet --split 1,1,6 --seed 23 --size 320 --codes-per-image 1-2 --jobs 2 --out " + (root_ / "ds").string()), 0);
   }
   static void TearDownTestSuite() { fs::remove_all(root_); }
   static fs::path test_split() { return root_ / "ds" / "test"; }
@@ -83,10 +83,10 @@ TEST_F(OnnxSegmenterTest, ModelSpecWithoutJsonExtensionAndBareOnnx) {
 
 TEST_F(OnnxSegmenterTest, LargeFramesAreSegmentedAtReducedSizeAndMatchFullSize) {
   OnnxSegmenterOptions options = ReadModelSidecar(kShippedModel);
-  options.max_side = 640;  // the generated images' own size
-  const auto reduced = MakeOnnxSegmenter(options);
   Frame small;
   small.image = cv::imread((test_split() / "images" / "000001.png").string(), cv::IMREAD_COLOR);
+  options.max_side = small.image.cols;  // the generated images' own size
+  const auto reduced = MakeOnnxSegmenter(options);
   const cv::Mat truth = cv::imread((test_split() / "masks" / "000001.png").string(), cv::IMREAD_GRAYSCALE);
   Frame large;
   cv::resize(small.image, large.image, small.image.size() * 2, 0, 0, cv::INTER_CUBIC);

@@ -221,7 +221,7 @@ def run(argv):
                 f"{(time.time() - t_epoch) / len(epoch_losses):.3f} s/step")
         if step % steps_per_epoch == 0 or step == total:
             epoch = (step + steps_per_epoch - 1) // steps_per_epoch
-            val_iou = validate(net, val_images, val_masks, args.depth, args.threshold) if val_images else None
+            val_iou = validate(net, val_images, val_masks, args.depth, state["threshold"]) if val_images else None
             entry = {"epoch": epoch, "step": step, "loss": float(np.mean(epoch_losses)), "val_iou": val_iou,
                      "seconds": round(time.time() - t_epoch, 1)}
             state["history"].append(entry)
