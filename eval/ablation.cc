@@ -25,6 +25,23 @@ std::string Fixed(double v, int digits = 4) {
   return text;
 }
 
+Json PerCodeJson(const std::vector<CodeScore>& scores, const std::vector<std::string>& runs, bool with_mahalanobis) {
+  Json per_code = Json::array();
+  for (size_t i = 0; i < scores.size(); ++i) {
+    const CodeScore& s = scores[i];
+    Json code = {{"run", runs[i]},
+                 {"marker", s.marker_id},
+                 {"payload", s.payload},
+                 {"status", s.status},
+                 {"error_m", s.error_m ? Json(*s.error_m) : Json(nullptr)}};
+    if (with_mahalanobis) code["mahalanobis2"] = s.mahalanobis2 ? Json(*s.mahalanobis2) : Json(nullptr);
+    per_code.push_back(std::move(code));
+  }
+  return per_code;
+}
+
+}  // namespace
+
 std::vector<PnpMethod> SolversOf(const std::vector<AblationCell>& cells) {
   std::vector<PnpMethod> solvers;
   for (const AblationCell& cell : cells) {
@@ -32,8 +49,6 @@ std::vector<PnpMethod> SolversOf(const std::vector<AblationCell>& cells) {
   }
   return solvers;
 }
-
-}  // namespace
 
 PaperFigure PaperTable2(const AblationVariant& variant, KeypointSet keypoints) {
   const bool quad = keypoints == KeypointSet::kQuad;
@@ -299,15 +314,7 @@ Json AblationJson(const std::vector<AblationCell>& cells, const std::vector<std:
   Json rows = Json::array();
   for (const AblationCell& cell : cells) {
     const PaperFigure paper = PaperTable2(*cell.variant, cell.keypoints);
-    Json per_code = Json::array();
-    for (size_t i = 0; i < cell.per_code.size(); ++i) {
-      const CodeScore& s = cell.per_code[i];
-      per_code.push_back({{"run", cell.per_code_run[i]},
-                          {"marker", s.marker_id},
-                          {"payload", s.payload},
-                          {"status", s.status},
-                          {"error_m", s.error_m ? Json(*s.error_m) : Json(nullptr)}});
-    }
+    const Json per_code = PerCodeJson(cell.per_code, cell.per_code_run, /*with_mahalanobis=*/false);
     const ErrorStats& e = cell.errors;
     rows.push_back({{"variant", cell.variant->key},
                     {"keypoints", std::string(ToString(cell.keypoints))},
@@ -330,16 +337,7 @@ Json AblationJson(const std::vector<AblationCell>& cells, const std::vector<std:
   if (!beyond.empty()) {
     Json extra = Json::array();
     for (const BeyondPaperRow& row : beyond) {
-      Json per_code = Json::array();
-      for (size_t i = 0; i < row.per_code.size(); ++i) {
-        const CodeScore& s = row.per_code[i];
-        per_code.push_back({{"run", row.per_code_run[i]},
-                            {"marker", s.marker_id},
-                            {"payload", s.payload},
-                            {"status", s.status},
-                            {"error_m", s.error_m ? Json(*s.error_m) : Json(nullptr)},
-                            {"mahalanobis2", s.mahalanobis2 ? Json(*s.mahalanobis2) : Json(nullptr)}});
-      }
+      const Json per_code = PerCodeJson(row.per_code, row.per_code_run, /*with_mahalanobis=*/true);
       const ErrorStats& e = row.errors;
       extra.push_back({{"key", row.key},
                        {"name", row.name},

@@ -92,6 +92,9 @@ std::vector<BeyondPaperRow> RunBeyondPaperAblation(const std::vector<AblationRun
 // The qualitative checks, as sentences: data zone better than quad? Proposed <= Base? ...
 std::vector<std::string> AblationFindings(const std::vector<AblationCell>& cells);
 
+// The PnP solvers of the cells, in the order they first appear.
+std::vector<PnpMethod> SolversOf(const std::vector<AblationCell>& cells);
+
 // Sentences on the beyond-paper rows against the acceptance targets of docs/best-estimator.md.
 std::vector<std::string> BeyondPaperFindings(const std::vector<AblationCell>& cells,
                                              const std::vector<BeyondPaperRow>& rows);

@@ -27,14 +27,6 @@ std::string Format(const char* format, double v) {
   return text;
 }
 
-std::vector<PnpMethod> SolversOf(const std::vector<AblationCell>& cells) {
-  std::vector<PnpMethod> solvers;
-  for (const AblationCell& cell : cells) {
-    if (std::find(solvers.begin(), solvers.end(), cell.pnp) == solvers.end()) solvers.push_back(cell.pnp);
-  }
-  return solvers;
-}
-
 std::string SolverName(PnpMethod pnp) {
   switch (pnp) {
     case PnpMethod::kEpnp: return "EPnP";
