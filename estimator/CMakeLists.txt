@@ -1,6 +1,7 @@
 # The estimator: detections -> drone poses -> DBSCAN -> rays -> inventory positions (back half),
 # and frames -> detections (front half). One file per line, sorted.
 add_library(yardstick_estimator
+  code_centre.cc
   dbscan.cc
   detections_io.cc
   drone_pose.cc

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "core/error.h"
+#include "estimator/code_centre.h"
 #include "estimator/dbscan.h"
 #include "estimator/pose_ambiguity.h"
 #include "estimator/pose_refinement.h"
@@ -262,16 +263,18 @@ EstimateResult EstimatePositions(const DetectionsHeader& header, const std::vect
     const Clock::time_point t0 = Clock::now();
     std::vector<Ray> rays;
     std::vector<Sighting> kept_rays;
+    std::vector<Eigen::Vector3d> kept_rays_camera;
     rays.reserve(kept.size());
     for (const Sighting& s : kept) {
       const FramePose& pose = result.frames[s.frame].pose;
-      const Eigen::Vector3d ray_camera = camera.PixelToRay(frames[s.frame].codes[s.code].centre);
+      const Eigen::Vector3d ray_camera = CodeCentreRay(camera, frames[s.frame].codes[s.code], options.keypoints);
       Ray ray;
       ray.origin = pose.drone_position;
       ray.direction = (pose.T_world_camera.linear() * ray_camera).normalized();
       if (!ray.direction.allFinite() || !ray.origin.allFinite()) continue;  // a non-finite centre
       rays.push_back(ray);
       kept_rays.push_back(s);
+      kept_rays_camera.push_back(ray_camera);
       result.frames[s.frame].codes[s.entry].kept = true;
     }
     estimate.frames_used = static_cast<int>(rays.size());
@@ -299,13 +302,15 @@ EstimateResult EstimatePositions(const DetectionsHeader& header, const std::vect
     if (options.position == PositionMethod::kReprojection) {
       std::vector<PositionObservation> observations;
       observations.reserve(kept_rays.size());
-      for (const Sighting& s : kept_rays) {
+      for (size_t k = 0; k < kept_rays.size(); ++k) {
+        const Sighting& s = kept_rays[k];
         const FramePose& pose = result.frames[s.frame].pose;
         PositionObservation o;
         o.T_camera_world = pose.T_world_camera.inverse(Eigen::Isometry);
         o.T_marker_world = pose.T_world_marker.inverse(Eigen::Isometry);
-        o.pixel = frames[s.frame].codes[s.code].centre;
+        o.pixel = camera.Project(kept_rays_camera[k]);  // the undistorted fit's centre, back in raw pixels
         if (pose.has_covariance) o.pose_covariance = pose.covariance;
+        o.timestamp_s = frames[s.frame].timestamp_s;
         observations.push_back(o);
       }
       const ReprojectionPositionResult reprojected =

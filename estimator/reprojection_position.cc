@@ -19,6 +19,12 @@ void ReprojectionPositionOptions::Check() const {
   if (max_iterations < 1) throw InputError("reprojection position: max_iterations must be >= 1");
   if (!(min_sigma_px > 0.0)) throw InputError("reprojection position: min_sigma_px must be positive");
   if (max_lag < 0) throw InputError("reprojection position: max_lag must be >= 0");
+  if (!(pose_covariance_scale > 0.0) || !std::isfinite(pose_covariance_scale)) {
+    throw InputError("reprojection position: pose_covariance_scale must be positive");
+  }
+  if (!(pose_correlation_time_s >= 0.0) || !std::isfinite(pose_correlation_time_s)) {
+    throw InputError("reprojection position: pose_correlation_time_s must be >= 0");
+  }
 }
 
 namespace {
@@ -56,7 +62,8 @@ struct Linearised {
   Eigen::Matrix2d pose_part;           // J_pose Sigma_pose J_pose^T
 };
 
-Linearised Linearise(const PositionObservation& o, const CameraModel& camera, const Eigen::Vector3d& X) {
+Linearised Linearise(const PositionObservation& o, const CameraModel& camera, const Eigen::Vector3d& X,
+                     double pose_covariance_scale) {
   Linearised l;
   const Eigen::Vector3d pc = o.T_camera_world * X;
   if (!(pc.z() > 0.0)) return l;
@@ -71,7 +78,7 @@ Linearised Linearise(const PositionObservation& o, const CameraModel& camera, co
       -Rx.z(), 0, Rx.x(), 0, 1, 0,         //
       Rx.y(), -Rx.x(), 0, 0, 0, 1;
   const Eigen::Matrix<double, 2, 6> J_pose = J_point * d_point;
-  l.pose_part = J_pose * o.pose_covariance * J_pose.transpose();
+  l.pose_part = pose_covariance_scale * J_pose * o.pose_covariance * J_pose.transpose();
   l.J_pose = J_pose;
   l.ok = l.residual.allFinite() && l.J_X.allFinite() && l.pose_part.allFinite();
   return l;
@@ -132,10 +139,10 @@ bool Solve(const std::vector<PositionObservation>& obs, const std::vector<Linear
 }
 
 std::vector<Linearised> LineariseAll(const std::vector<PositionObservation>& obs, const CameraModel& camera,
-                                     const Eigen::Vector3d& X) {
+                                     const Eigen::Vector3d& X, double pose_covariance_scale) {
   std::vector<Linearised> lin;
   lin.reserve(obs.size());
-  for (const PositionObservation& o : obs) lin.push_back(Linearise(o, camera, X));
+  for (const PositionObservation& o : obs) lin.push_back(Linearise(o, camera, X, pose_covariance_scale));
   return lin;
 }
 
@@ -153,14 +160,14 @@ ReprojectionPositionResult EstimatePositionByReprojection(const std::vector<Posi
   // Calibrate sigma_c at the start, solve, recalibrate at the solution and solve again.
   double sigma2 = 0.25;
   for (int round = 0; round < 2; ++round) {
-    std::vector<Linearised> lin = LineariseAll(obs, camera, X);
+    std::vector<Linearised> lin = LineariseAll(obs, camera, X, options.pose_covariance_scale);
     int used = 0;
     for (const Linearised& l : lin) used += l.ok;
     if (used < 2) return result;
     sigma2 = CalibrateSigma2(lin, 2.0 * used - 3.0, floor2);
     if (!Solve(obs, lin, camera, sigma2, options, X)) return result;
   }
-  std::vector<Linearised> lin = LineariseAll(obs, camera, X);
+  std::vector<Linearised> lin = LineariseAll(obs, camera, X, options.pose_covariance_scale);
   int used = 0;
   for (const Linearised& l : lin) used += l.ok;
   if (used < 2) return result;
@@ -168,7 +175,14 @@ ReprojectionPositionResult EstimatePositionByReprojection(const std::vector<Posi
 
   Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
   Eigen::Matrix3d centre_part = Eigen::Matrix3d::Zero();  // sum J^T W sigma_c^2 W J
-  Eigen::Matrix<double, 3, 6> common = Eigen::Matrix<double, 3, 6>::Zero();  // sum J^T W J_pose L_pose
+  // Pose-error part of sum_i J_i^T W_i e_i over frames: b_i = J^T W J_pose L_pose (3 x 6), pose
+  // errors of frames i, j correlated rho_ij = exp(-|t_i - t_j| / tau). The double sum runs in
+  // O(n) with a running sum of the earlier b_j, decayed between frames (observations are in
+  // frame order).
+  Eigen::Matrix3d pose_part = Eigen::Matrix3d::Zero();
+  Eigen::Matrix<double, 3, 6> earlier = Eigen::Matrix<double, 3, 6>::Zero();  // sum_j<i rho_ij b_j
+  double previous_t = 0.0;
+  bool any_earlier = false;
   std::vector<Eigen::Vector2d> whitened;
   double sum_sq = 0.0;
   for (size_t i = 0; i < lin.size(); ++i) {
@@ -178,10 +192,21 @@ ReprojectionPositionResult EstimatePositionByReprojection(const std::vector<Posi
     const Eigen::Matrix2d S_inv = S.inverse();
     information += l.J_X.transpose() * S_inv * l.J_X;
     centre_part += sigma2 * l.J_X.transpose() * S_inv * S_inv * l.J_X;
-    // A square root of the pose covariance (LDLT copes with a singular one).
-    const Eigen::SelfAdjointEigenSolver<Matrix6d> eig(obs[i].pose_covariance);
+    // A square root of the (scaled) pose covariance (eigen-decomposition copes with a singular one).
+    const Eigen::SelfAdjointEigenSolver<Matrix6d> eig(options.pose_covariance_scale * obs[i].pose_covariance);
     const Matrix6d root = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
-    common += l.J_X.transpose() * S_inv * l.J_pose * root;
+    const Eigen::Matrix<double, 3, 6> b = l.J_X.transpose() * S_inv * l.J_pose * root;
+    if (any_earlier && options.pose_correlation_time_s > 0.0) {
+      earlier *= std::exp(-std::abs(obs[i].timestamp_s - previous_t) / options.pose_correlation_time_s);
+      const Eigen::Matrix3d cross = b * earlier.transpose();
+      pose_part += cross + cross.transpose();
+    } else {
+      earlier.setZero();
+    }
+    pose_part += b * b.transpose();
+    earlier += b;
+    previous_t = obs[i].timestamp_s;
+    any_earlier = true;
     const Eigen::Matrix2d L = Eigen::Matrix2d(S.llt().matrixL()).inverse();
     whitened.push_back(L * l.residual);
     sum_sq += l.residual.squaredNorm();
@@ -210,13 +235,9 @@ ReprojectionPositionResult EstimatePositionByReprojection(const std::vector<Posi
       inflation = std::clamp(1.0 + 2.0 * sum, 1.0, static_cast<double>(m));
     }
   }
-  if (options.pose_errors_correlated) {
-    // Sandwich: the centre noise independent per frame (inflated by its autocorrelation), the
-    // pose errors one common perturbation in whitened pose coordinates.
-    covariance = inflation * H_inv * centre_part * H_inv + H_inv * common * common.transpose() * H_inv;
-  } else {
-    covariance *= inflation;
-  }
+  // Sandwich: the centre noise independent per frame (inflated by its autocorrelation), the pose
+  // errors correlated over time as above.
+  covariance = inflation * H_inv * centre_part * H_inv + H_inv * pose_part * H_inv;
   covariance = 0.5 * (covariance + covariance.transpose());
   if (!covariance.allFinite() || !X.allFinite()) return result;
   result.valid = true;

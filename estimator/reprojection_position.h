@@ -24,6 +24,7 @@ struct PositionObservation {
   // where T_camera_world = T_camera_marker T_marker_world; zero when unknown.
   Matrix6d pose_covariance = Matrix6d::Zero();
   Pose T_marker_world = Pose::Identity();
+  double timestamp_s = 0.0;  // frame time, for the correlation of pose errors between frames
 };
 
 struct ReprojectionPositionOptions {
@@ -34,11 +35,14 @@ struct ReprojectionPositionOptions {
   // (1 + 2 sum_k rho_k): neighbouring frames share errors, so n frames are worth fewer.
   bool correlation_inflation = true;
   int max_lag = 30;
-  // The ground-code pose errors of a flight are treated as fully correlated between frames
-  // (the same code seen from nearly the same place under the same blur errs the same way):
-  // their share of the covariance then does not shrink with the number of frames. False:
-  // independent per frame (as the whitening alone assumes).
-  bool pose_errors_correlated = false;
+  // The pose covariances handed in are sigma^2 (J^T J)^-1 with the pattern points taken as
+  // independent; they are not (points on one grid line share its fit), so that is too small.
+  // Scaled by this factor. Calibrated on runs apart from those scored (docs/best-estimator.md).
+  double pose_covariance_scale = 1.5;
+  // Ground-code pose errors of frames t apart are correlated exp(-|t| / this): the same code seen
+  // from nearly the same place errs the same way, so 300 frames of a slow flight are worth far
+  // fewer than 300 independent ones. 0: independent per frame. Calibrated as the scale.
+  double pose_correlation_time_s = 0.1;
   void Check() const;  // throws InputError naming the field
 };
 

@@ -3,6 +3,7 @@
 #include <map>
 
 #include "core/rng.h"
+#include "estimator/code_centre.h"
 #include "estimator/drone_pose.h"
 #include "estimator/triangulation.h"
 
@@ -30,7 +31,7 @@ std::vector<PairError> TriangulationPairErrors(const DetectionsHeader& header, c
       if (!code.kept) continue;
       for (const ClassifiedCodes::Inventory& inventory : classified.inventory) {
         if (inventory.payload != code.payload) continue;
-        const Eigen::Vector3d ray_camera = header.camera.PixelToRay(frames[f].codes[inventory.code].centre);
+        const Eigen::Vector3d ray_camera = CodeCentreRay(header.camera, frames[f].codes[inventory.code], options.keypoints);
         Ray ray;
         ray.origin = estimate.pose.drone_position;
         ray.direction = (estimate.pose.T_world_camera.linear() * ray_camera).normalized();

@@ -37,9 +37,13 @@ namespace {
 
 constexpr double kNearM = 0.02;
 constexpr int kShadowMapSize = 2048;
-// llvmpipe's anisotropic filtering is slow (measured: 8x on the floor and the meshes triples
-// the frame time), so only the small marker quads, whose sharpness is the point, get it.
-constexpr float kMarkerAnisotropy = 16.0f;
+// No anisotropic filtering anywhere. On the floor and the meshes it is slow in llvmpipe (8x
+// triples the frame time). On the markers Mesa 22.3's llvmpipe draws the module edges on sheet
+// grid lines 2, 8 and 20 about one mip texel late when it is on (measured with
+// bench/estimate/pattern_points_bench, sensor off: 0.64 px RMS on those lines with 16x,
+// 0.07 px with 1x, every other line 0.07 px either way), a geometric bias in every rendered
+// code. Geometry matters more to this bench than the slight extra blur of oblique views.
+constexpr float kMarkerAnisotropy = 1.0f;
 constexpr float kSurfaceAnisotropy = 1.0f;
 // Linear-light sky behind everything the floor does not cover (horizon views).
 constexpr float kSkyRgb[3] = {0.72f, 0.80f, 0.88f};

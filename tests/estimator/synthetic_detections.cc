@@ -61,6 +61,18 @@ bool ProjectMarker(const CameraModel& camera, const Pose& T_world_camera, const 
   return inside;
 }
 
+Pose InventoryMarkerPose(const Eigen::Vector3d& position) {
+  Eigen::Vector3d z(-position.x(), -position.y(), 0.0);
+  z = z.norm() > 1e-9 ? z.normalized() : Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d y = Eigen::Vector3d::UnitZ();
+  Pose T = Pose::Identity();
+  T.linear().col(0) = y.cross(z);
+  T.linear().col(1) = y;
+  T.linear().col(2) = z;
+  T.translation() = position;
+  return T;
+}
+
 DetectionsHeader SyntheticHeader(const SyntheticScene& scene) {
   DetectionsHeader header;
   header.camera = scene.camera;
@@ -94,17 +106,28 @@ std::vector<FrameDetections> SyntheticDetections(const SyntheticScene& scene) {
     }
     const Pose T_camera_world = T_world_camera.inverse(Eigen::Isometry);
     for (const SyntheticInventory& item : scene.inventory) {
-      const Eigen::Vector3d p = T_camera_world * item.position;
-      if (!(p.z() > 0.05)) continue;
+      // A 0.2 m code at the item's position, upright, its face turned towards the world's z axis
+      // (where the flights are), so that its data zone is consistent with its centre.
+      const Pose T_world_marker = InventoryMarkerPose(item.position);
+      const Pose T_camera_marker = T_camera_world * T_world_marker;
       CodeDetection code;
       code.payload = item.payload;
-      code.centre = scene.camera.Project(p);
+      bool in_front = true;
+      const auto project = [&](const Eigen::Vector3d& p_marker) {
+        const Eigen::Vector3d p = T_camera_marker * p_marker;
+        in_front = in_front && p.z() > 0.05;
+        return in_front ? scene.camera.Project(p) : Eigen::Vector2d(0, 0);
+      };
+      const auto quad = QuadCornersInMarker(kInventorySideM);
+      const auto datazone = DataZoneInMarker(kInventorySideM);
+      for (int i = 0; i < 4; ++i) {
+        code.quad[i] = project(quad[i]);
+        code.datazone[i] = project(datazone[i]);
+      }
+      code.centre = project(Eigen::Vector3d::Zero());
+      if (!in_front) continue;
+      for (auto& p : code.datazone) jitter(p);
       jitter(code.centre);
-      // A small square around the centre stands in for the quad: only its area is used here.
-      const double h = 20.0;
-      code.quad = {code.centre + Eigen::Vector2d(-h, -h), code.centre + Eigen::Vector2d(h, -h),
-                   code.centre + Eigen::Vector2d(h, h), code.centre + Eigen::Vector2d(-h, h)};
-      code.datazone = {code.quad[0], code.quad[1], code.quad[3], code.centre};
       frame.codes.push_back(code);
     }
     for (const std::string& payload : scene.extra_payloads) {

@@ -29,6 +29,10 @@ Pose Rolled(const Pose& T_world_camera, double roll_rad);
 std::vector<Pose> OrbitPoses(int count, double radius_m, double altitude_m, double start_deg, double sweep_deg,
                              double look_across_m);
 
+// Inventory codes are this big, upright, facing the world's z axis (InventoryMarkerPose).
+inline constexpr double kInventorySideM = 0.2;
+Pose InventoryMarkerPose(const Eigen::Vector3d& position);
+
 struct SyntheticInventory {
   std::string payload;  // e.g. "YS1:I:A"
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
