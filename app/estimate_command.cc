@@ -30,7 +30,8 @@ struct EstimateFlags {
   std::string pnp = "ippe";
   std::string method = "paper", position;
   bool no_dbscan = false, no_correction = false, quiet = false;
-  bool disambiguate = false, refine_pose = false;
+  bool disambiguate = false, refine_pose = false, fuse_code_pose = false;
+  double inventory_side_m = 0.2;
   double fps = 30.0;
   int jobs = 0;
   bool keypoints_given = false;
@@ -53,6 +54,8 @@ int RunEstimate(EstimateFlags& flags) {
   if (flags.method == "best" && flags.keypoints_given) options.keypoints = ParseKeypointSet(flags.keypoints);
   if (!flags.position.empty()) options.position = ParsePositionMethod(flags.position);
   if (flags.disambiguate) options.disambiguate_pose = true;
+  if (flags.fuse_code_pose) options.fuse_code_pose = true;
+  options.inventory_side_m = flags.inventory_side_m;
   if (flags.refine_pose) options.refine_pose = true;
   options.num_threads = flags.jobs;
   options.Check();
@@ -134,6 +137,10 @@ void RegisterEstimateCommand(CLI::App& app, CommandAction& action) {
                   "(Ceres, pose covariance propagated)");
   cmd->add_flag("--disambiguate", flags->disambiguate, "Choose between IPPE's two poses by continuity over the flight");
   cmd->add_flag("--refine-pose", flags->refine_pose, "Refine each ground-code pose with Ceres (raw pixels, Huber loss)");
+  cmd->add_flag("--fuse-code-pose", flags->fuse_code_pose,
+                "Add each inventory code's own PnP distance (its side known) to --position reprojection");
+  cmd->add_option("--inventory-side", flags->inventory_side_m, "Symbol side of the inventory codes, metres (for --fuse-code-pose)")
+      ->capture_default_str();
   cmd->add_option("--jobs", flags->jobs, "Worker threads, 0 = all cores (output does not depend on it)")->default_val(0);
   cmd->add_flag("--quiet", flags->quiet, "No progress line");
   cmd->callback([flags, keypoints, &action] {

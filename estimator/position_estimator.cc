@@ -5,6 +5,7 @@
 #include <map>
 
 #include "core/error.h"
+#include "core/parallel_for.h"
 #include "estimator/code_centre.h"
 #include "estimator/dbscan.h"
 #include "estimator/pose_ambiguity.h"
@@ -25,6 +26,12 @@ void EstimatorOptions::Check() const {
   triangulation.min_baseline_m = min_baseline_m;
   triangulation.num_threads = num_threads;
   triangulation.Check();
+  if (!(inventory_side_m > 0.0) || !std::isfinite(inventory_side_m)) {
+    throw InputError("--inventory-side must be a positive length in metres, got " + std::to_string(inventory_side_m));
+  }
+  if (fuse_code_pose && position != PositionMethod::kReprojection) {
+    throw InputError("--fuse-code-pose needs --position reprojection");
+  }
 }
 
 std::string_view ToString(PositionMethod method) {
@@ -48,6 +55,7 @@ void ApplyMethodPreset(std::string_view method, EstimatorOptions& options) {
     options.position = PositionMethod::kPairwise;
     options.disambiguate_pose = false;
     options.refine_pose = false;
+    options.fuse_code_pose = false;
     return;
   }
   if (method == "best") {
@@ -57,6 +65,7 @@ void ApplyMethodPreset(std::string_view method, EstimatorOptions& options) {
     options.position = PositionMethod::kReprojection;
     options.disambiguate_pose = true;
     options.refine_pose = true;
+    options.fuse_code_pose = true;
     return;
   }
   throw InputError("--method: '" + std::string(method) + "' is not one of paper, best");
@@ -90,6 +99,32 @@ struct Sighting {
   int code = 0;
 };
 
+struct CodeRange {
+  double range_m = 0.0;
+  double sigma_m = 0.0;  // 0: none
+};
+
+// Camera-to-centre distance of an inventory code from its own PnP (IPPE, then Ceres), with the
+// standard deviation of that distance from the refinement's covariance scaled by the code's own
+// residual variance (the solver calibrates it further: range_variance_scale).
+CodeRange OwnRange(const CodeDetection& code, const CameraModel& camera, const EstimatorOptions& options) {
+  CodeRange out;
+  const Correspondences points = KeypointCorrespondences(code, options.keypoints, options.inventory_side_m);
+  const PnpResult pnp = SolveMarkerPose(points.object, points.image, camera, PnpMethod::kIppe);
+  if (pnp.status != PnpStatus::kOk) return out;
+  const PoseRefinement refined = RefineMarkerPose(points.object, points.image, camera, pnp.T_camera_marker, {});
+  if (!refined.ok || refined.dof <= 0) return out;
+  const Eigen::Vector3d t = refined.T_camera_marker.translation();
+  const Eigen::Vector3d u = t.normalized();
+  const double sigma2_px = std::max(refined.chi2_px2 / refined.dof, 1e-4);
+  const double variance =
+      sigma2_px * u.dot(refined.information_inverse.block<3, 3>(3, 3) * u);
+  if (!(variance > 0.0) || !std::isfinite(variance) || !t.allFinite()) return out;
+  out.range_m = t.norm();
+  out.sigma_m = std::sqrt(variance);
+  return out;
+}
+
 }  // namespace
 
 EstimateResult EstimatePositions(const DetectionsHeader& header, const std::vector<FrameDetections>& frames,
@@ -104,16 +139,21 @@ EstimateResult EstimatePositions(const DetectionsHeader& header, const std::vect
   result.frames.resize(frames.size());
   std::map<std::string, std::vector<Sighting>> sightings;  // sorted by payload
   std::map<std::string, std::string> items;
+  // Frames are independent here: classified and posed on all threads, then gathered in order.
+  std::vector<ClassifiedCodes> classified(frames.size());
+  ParallelFor(frames.size(), options.num_threads, [&](size_t f) {
+    classified[f] = ClassifyCodes(frames[f]);
+    result.frames[f].pose = EstimateFramePose(frames[f], classified[f], camera, options.keypoints, options.pnp,
+                                              options.disambiguate_pose || options.keep_pose_alternatives);
+  });
   for (size_t f = 0; f < frames.size(); ++f) {
     const FrameDetections& frame = frames[f];
     FrameEstimate& out = result.frames[f];
     out.frame_index = frame.frame_index;
-    const ClassifiedCodes codes = ClassifyCodes(frame);
+    const ClassifiedCodes& codes = classified[f];
     out.outside_schema = codes.outside_schema;
     result.payloads_outside_schema += codes.outside_schema;
     result.duplicate_detections += codes.duplicates;
-    out.pose = EstimateFramePose(frame, codes, camera, options.keypoints, options.pnp,
-                                 options.disambiguate_pose || options.keep_pose_alternatives);
     const bool counted = out.pose.status == FramePoseStatus::kOk;
     result.frames_with_pose += counted;
     for (const ClassifiedCodes::Inventory& inventory : codes.inventory) {
@@ -164,28 +204,29 @@ EstimateResult EstimatePositions(const DetectionsHeader& header, const std::vect
     std::vector<PoseRefinement> refined(result.frames.size());
     double chi2 = 0.0;
     int64_t dof = 0;
-    for (size_t f = 0; f < result.frames.size(); ++f) {
+    // Frames are independent: refined on all threads; the pooled chi-square is summed in order.
+    ParallelFor(result.frames.size(), options.num_threads, [&](size_t f) {
       FramePose& pose = result.frames[f].pose;
-      if (pose.status != FramePoseStatus::kOk) continue;
-      const ClassifiedCodes codes = ClassifyCodes(frames[f]);
+      if (pose.status != FramePoseStatus::kOk) return;
       GroundPayload ground;
-      for (const ClassifiedCodes::Ground& g : codes.ground) {
+      for (const ClassifiedCodes::Ground& g : classified[f].ground) {
         if (g.code == pose.ground_code) ground = g.payload;
       }
       const Correspondences points =
           KeypointCorrespondences(frames[f].codes[pose.ground_code], options.keypoints, ground.side_mm / 1000.0);
       refined[f] = RefineMarkerPose(points.object, points.image, camera, pose.T_camera_marker, refine);
-      if (!refined[f].ok) continue;
-      if (options.refine_pose) {
-        const Pose T_world_camera = CameraPoseInWorld(pose.T_world_marker, refined[f].T_camera_marker);
-        if (T_world_camera.matrix().allFinite()) {
-          pose.T_camera_marker = refined[f].T_camera_marker;
-          pose.T_world_camera = T_world_camera;
-          pose.drone_position = T_world_camera.translation();
-          pose.rms_reprojection_px = refined[f].rms_px;
-          pose.refined = true;
-        }
+      if (!refined[f].ok || !options.refine_pose) return;
+      const Pose T_world_camera = CameraPoseInWorld(pose.T_world_marker, refined[f].T_camera_marker);
+      if (T_world_camera.matrix().allFinite()) {
+        pose.T_camera_marker = refined[f].T_camera_marker;
+        pose.T_world_camera = T_world_camera;
+        pose.drone_position = T_world_camera.translation();
+        pose.rms_reprojection_px = refined[f].rms_px;
+        pose.refined = true;
       }
+    });
+    for (size_t f = 0; f < result.frames.size(); ++f) {
+      if (result.frames[f].pose.status != FramePoseStatus::kOk || !refined[f].ok) continue;
       chi2 += refined[f].chi2_px2;
       dof += refined[f].dof;
     }
@@ -300,6 +341,11 @@ EstimateResult EstimatePositions(const DetectionsHeader& header, const std::vect
     estimate.covariance = nearest.covariance;
     estimate.has_covariance = true;
     if (options.position == PositionMethod::kReprojection) {
+      const ReprojectionPositionOptions reprojection_options;
+      std::vector<CodeRange> ranges(options.fuse_code_pose ? kept_rays.size() : 0);
+      ParallelFor(ranges.size(), options.num_threads, [&](size_t k) {
+        ranges[k] = OwnRange(frames[kept_rays[k].frame].codes[kept_rays[k].code], camera, options);
+      });
       std::vector<PositionObservation> observations;
       observations.reserve(kept_rays.size());
       for (size_t k = 0; k < kept_rays.size(); ++k) {
@@ -311,10 +357,14 @@ EstimateResult EstimatePositions(const DetectionsHeader& header, const std::vect
         o.pixel = camera.Project(kept_rays_camera[k]);  // the undistorted fit's centre, back in raw pixels
         if (pose.has_covariance) o.pose_covariance = pose.covariance;
         o.timestamp_s = frames[s.frame].timestamp_s;
+        if (options.fuse_code_pose) {
+          o.range_m = ranges[k].range_m;
+          o.range_sigma_m = ranges[k].sigma_m;
+        }
         observations.push_back(o);
       }
       const ReprojectionPositionResult reprojected =
-          EstimatePositionByReprojection(observations, camera, nearest.position, ReprojectionPositionOptions{});
+          EstimatePositionByReprojection(observations, camera, nearest.position, reprojection_options);
       // When the solve fails (too few frames in front of the camera), the ray estimate stands.
       if (reprojected.valid) {
         estimate.position = reprojected.position;

@@ -47,6 +47,10 @@ struct EstimatorOptions {
   PositionMethod position = PositionMethod::kPairwise;  // --position
   bool disambiguate_pose = false;  // --disambiguate: IPPE's two solutions, chosen over the flight
   bool refine_pose = false;        // --refine-pose: Ceres reprojection refinement with Huber loss
+  // --fuse-code-pose (needs --position reprojection): each sighting's own PnP on the inventory
+  // code, whose side is known, adds the camera-to-code distance to the reprojection solve.
+  bool fuse_code_pose = false;
+  double inventory_side_m = 0.2;  // --inventory-side: the symbol side of the inventory codes
   // Report IPPE's second pose per frame even without disambiguation (eval's flip rate). Never
   // changes an estimate.
   bool keep_pose_alternatives = false;

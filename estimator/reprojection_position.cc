@@ -22,6 +22,9 @@ void ReprojectionPositionOptions::Check() const {
   if (!(pose_covariance_scale > 0.0) || !std::isfinite(pose_covariance_scale)) {
     throw InputError("reprojection position: pose_covariance_scale must be positive");
   }
+  if (!(range_variance_scale > 0.0) || !std::isfinite(range_variance_scale)) {
+    throw InputError("reprojection position: range_variance_scale must be positive");
+  }
   if (!(pose_correlation_time_s >= 0.0) || !std::isfinite(pose_correlation_time_s)) {
     throw InputError("reprojection position: pose_correlation_time_s must be >= 0");
   }
@@ -54,16 +57,40 @@ struct CentreCost {
   Eigen::Matrix2d L;
 };
 
+// Whitened distance residual: |camera-frame point| against the code's own PnP distance.
+struct RangeCost {
+  RangeCost(const Pose& T_camera_world, double range_m, double sigma_m)
+      : R(T_camera_world.linear()), t(T_camera_world.translation()), range_m(range_m), sigma_m(sigma_m) {}
+  template <typename T>
+  bool operator()(const T* X, T* residual) const {
+    T p[3];
+    for (int r = 0; r < 3; ++r) p[r] = T(R(r, 0)) * X[0] + T(R(r, 1)) * X[1] + T(R(r, 2)) * X[2] + T(t(r));
+    residual[0] = (ceres::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) - T(range_m)) / T(sigma_m);
+    return true;
+  }
+  Eigen::Matrix3d R;
+  Eigen::Vector3d t;
+  double range_m;
+  double sigma_m;
+};
+
 struct Linearised {
   bool ok = false;
   Eigen::Matrix<double, 2, 6> J_pose;
   Eigen::Vector2d residual;            // raw pixels
   Eigen::Matrix<double, 2, 3> J_X;     // d pixel / d X_world
   Eigen::Matrix2d pose_part;           // J_pose Sigma_pose J_pose^T
+  // The distance residual, when the observation has one: d range / d X, d range / d pose, and
+  // its total variance (own noise + pose part).
+  bool has_range = false;
+  Eigen::RowVector3d J_range_X = Eigen::RowVector3d::Zero();
+  Eigen::Matrix<double, 1, 6> J_range_pose = Eigen::Matrix<double, 1, 6>::Zero();
+  double range_residual = 0.0;
+  double range_variance = 0.0;
 };
 
 Linearised Linearise(const PositionObservation& o, const CameraModel& camera, const Eigen::Vector3d& X,
-                     double pose_covariance_scale) {
+                     double pose_covariance_scale, double range_variance_scale) {
   Linearised l;
   const Eigen::Vector3d pc = o.T_camera_world * X;
   if (!(pc.z() > 0.0)) return l;
@@ -81,6 +108,15 @@ Linearised Linearise(const PositionObservation& o, const CameraModel& camera, co
   l.pose_part = pose_covariance_scale * J_pose * o.pose_covariance * J_pose.transpose();
   l.J_pose = J_pose;
   l.ok = l.residual.allFinite() && l.J_X.allFinite() && l.pose_part.allFinite();
+  if (o.range_sigma_m > 0.0 && o.range_m > 0.0) {
+    const Eigen::RowVector3d u = pc.normalized().transpose();
+    l.J_range_X = u * o.T_camera_world.linear();
+    l.J_range_pose = u * d_point;
+    l.range_residual = pc.norm() - o.range_m;
+    l.range_variance = range_variance_scale * o.range_sigma_m * o.range_sigma_m +
+                       pose_covariance_scale * (l.J_range_pose * o.pose_covariance * l.J_range_pose.transpose())(0, 0);
+    l.has_range = l.J_range_X.allFinite() && std::isfinite(l.range_residual) && l.range_variance > 0.0;
+  }
   return l;
 }
 
@@ -121,6 +157,11 @@ bool Solve(const std::vector<PositionObservation>& obs, const std::vector<Linear
     problem.AddResidualBlock(
         new ceres::AutoDiffCostFunction<CentreCost, 2, 3>(new CentreCost(camera, obs[i].T_camera_world, obs[i].pixel, L)),
         new ceres::HuberLoss(options.huber), x);
+    if (lin[i].has_range) {
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<RangeCost, 1, 3>(new RangeCost(
+                                   obs[i].T_camera_world, obs[i].range_m, std::sqrt(lin[i].range_variance))),
+                               new ceres::HuberLoss(options.huber), x);
+    }
     ++blocks;
   }
   if (blocks < 2) return false;
@@ -139,10 +180,11 @@ bool Solve(const std::vector<PositionObservation>& obs, const std::vector<Linear
 }
 
 std::vector<Linearised> LineariseAll(const std::vector<PositionObservation>& obs, const CameraModel& camera,
-                                     const Eigen::Vector3d& X, double pose_covariance_scale) {
+                                     const Eigen::Vector3d& X, double pose_covariance_scale,
+                                     double range_variance_scale) {
   std::vector<Linearised> lin;
   lin.reserve(obs.size());
-  for (const PositionObservation& o : obs) lin.push_back(Linearise(o, camera, X, pose_covariance_scale));
+  for (const PositionObservation& o : obs) lin.push_back(Linearise(o, camera, X, pose_covariance_scale, range_variance_scale));
   return lin;
 }
 
@@ -160,14 +202,14 @@ ReprojectionPositionResult EstimatePositionByReprojection(const std::vector<Posi
   // Calibrate sigma_c at the start, solve, recalibrate at the solution and solve again.
   double sigma2 = 0.25;
   for (int round = 0; round < 2; ++round) {
-    std::vector<Linearised> lin = LineariseAll(obs, camera, X, options.pose_covariance_scale);
+    std::vector<Linearised> lin = LineariseAll(obs, camera, X, options.pose_covariance_scale, options.range_variance_scale);
     int used = 0;
     for (const Linearised& l : lin) used += l.ok;
     if (used < 2) return result;
     sigma2 = CalibrateSigma2(lin, 2.0 * used - 3.0, floor2);
     if (!Solve(obs, lin, camera, sigma2, options, X)) return result;
   }
-  std::vector<Linearised> lin = LineariseAll(obs, camera, X, options.pose_covariance_scale);
+  std::vector<Linearised> lin = LineariseAll(obs, camera, X, options.pose_covariance_scale, options.range_variance_scale);
   int used = 0;
   for (const Linearised& l : lin) used += l.ok;
   if (used < 2) return result;
@@ -180,7 +222,9 @@ ReprojectionPositionResult EstimatePositionByReprojection(const std::vector<Posi
   // O(n) with a running sum of the earlier b_j, decayed between frames (observations are in
   // frame order).
   Eigen::Matrix3d pose_part = Eigen::Matrix3d::Zero();
-  Eigen::Matrix<double, 3, 6> earlier = Eigen::Matrix<double, 3, 6>::Zero();  // sum_j<i rho_ij b_j
+  // Column 7: the code's own distance noise, correlated over time the same way (the same code
+  // seen from nearly the same place), independent of the pose errors.
+  Eigen::Matrix<double, 3, 7> earlier = Eigen::Matrix<double, 3, 7>::Zero();  // sum_j<i rho_ij b_j
   double previous_t = 0.0;
   bool any_earlier = false;
   std::vector<Eigen::Vector2d> whitened;
@@ -195,7 +239,16 @@ ReprojectionPositionResult EstimatePositionByReprojection(const std::vector<Posi
     // A square root of the (scaled) pose covariance (eigen-decomposition copes with a singular one).
     const Eigen::SelfAdjointEigenSolver<Matrix6d> eig(options.pose_covariance_scale * obs[i].pose_covariance);
     const Matrix6d root = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
-    const Eigen::Matrix<double, 3, 6> b = l.J_X.transpose() * S_inv * l.J_pose * root;
+    Eigen::Matrix<double, 3, 7> b = Eigen::Matrix<double, 3, 7>::Zero();
+    b.leftCols<6>() = l.J_X.transpose() * S_inv * l.J_pose * root;
+    if (l.has_range) {
+      const double w = 1.0 / l.range_variance;
+      information += w * l.J_range_X.transpose() * l.J_range_X;
+      const double own = l.range_variance - options.pose_covariance_scale *
+                                                (l.J_range_pose * obs[i].pose_covariance * l.J_range_pose.transpose())(0, 0);
+      b.leftCols<6>() += w * l.J_range_X.transpose() * l.J_range_pose * root;
+      b.col(6) = w * std::sqrt(std::max(own, 0.0)) * l.J_range_X.transpose();
+    }
     if (any_earlier && options.pose_correlation_time_s > 0.0) {
       earlier *= std::exp(-std::abs(obs[i].timestamp_s - previous_t) / options.pose_correlation_time_s);
       const Eigen::Matrix3d cross = b * earlier.transpose();

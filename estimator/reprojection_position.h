@@ -5,7 +5,8 @@
 // covariance that carries each frame's ground-code pose uncertainty: each observation's
 // residual is whitened by its own 2x2 covariance sigma_c^2 I + J_pose Sigma_pose J_pose^T.
 // sigma_c (the centre's pixel noise) is calibrated on the data: chosen so that the whitened
-// chi-square equals its degrees of freedom. Ceres lives in the .cc only.
+// chi-square equals its degrees of freedom. Observations may also carry the distance to the
+// code from its own PnP (--fuse-code-pose), a residual of its own. Ceres lives in the .cc only.
 
 #include <vector>
 
@@ -25,6 +26,11 @@ struct PositionObservation {
   Matrix6d pose_covariance = Matrix6d::Zero();
   Pose T_marker_world = Pose::Identity();
   double timestamp_s = 0.0;  // frame time, for the correlation of pose errors between frames
+  // The code's own pose (its size known): camera-to-centre distance and its standard deviation,
+  // metres; range_sigma_m 0 = no range. Its direction duplicates the centre pixel, so only the
+  // distance is used.
+  double range_m = 0.0;
+  double range_sigma_m = 0.0;
 };
 
 struct ReprojectionPositionOptions {
@@ -43,6 +49,10 @@ struct ReprojectionPositionOptions {
   // from nearly the same place errs the same way, so 300 frames of a slow flight are worth far
   // fewer than 300 independent ones. 0: independent per frame. Calibrated as the scale.
   double pose_correlation_time_s = 0.1;
+  // The variance of an observation's range_sigma_m is scaled by this: the code's own PnP shares
+  // the pattern points' correlated errors, and its distance errs slightly more (calibrated as
+  // the scale above).
+  double range_variance_scale = 3.0;
   void Check() const;  // throws InputError naming the field
 };
 

@@ -126,7 +126,9 @@ std::vector<BeyondPaperRow> BeyondPaperRows(const AblationOptions& options) {
   o.position = PositionMethod::kRays;
   add("+ O(n) rays", "rays");
   o.position = PositionMethod::kReprojection;
-  add("+ Ceres reprojection position (best)", "best");
+  add("+ Ceres reprojection position", "reprojection");
+  o.fuse_code_pose = true;
+  add("+ inventory code's own pose (best)", "best");
   return rows;
 }
 

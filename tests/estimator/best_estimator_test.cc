@@ -318,3 +318,52 @@ TEST(BestEstimatorTest, EstimateJsonRoundTripWithCovariance) {
 
 }  // namespace
 }  // namespace yardstick
+
+namespace yardstick {
+namespace {
+
+// A code seen in a few frames over a short arc: the rays barely converge, so depth is poorly
+// determined; the code's own PnP distance (its side known) pins it down.
+TEST(BestEstimatorTest, OwnCodePoseFixesShortBaselines) {
+  double fused = 0.0, rays_only = 0.0;
+  int located = 0;
+  for (uint32_t seed = 1; seed <= 10; ++seed) {
+    testing::SyntheticScene scene;
+    scene.T_world_camera = testing::OrbitPoses(6, 0.8, 1.3, -3.0, 6.0, 1.6);
+    scene.inventory = {{"YS1:I:A", Eigen::Vector3d(-2.2, 0.1, 0.8)}};
+    scene.pixel_noise = 0.1;
+    scene.seed = seed;
+    const DetectionsHeader header = testing::SyntheticHeader(scene);
+    const auto frames = testing::SyntheticDetections(scene);
+    EstimatorOptions options;
+    ApplyMethodPreset("best", options);
+    options.keypoints = KeypointSet::kDataZone;
+    options.inventory_side_m = testing::kInventorySideM;
+    const EstimateResult with = EstimatePositions(header, frames, options);
+    options.fuse_code_pose = false;
+    const EstimateResult without = EstimatePositions(header, frames, options);
+    if (with.inventory[0].status != InventoryStatus::kOk || without.inventory[0].status != InventoryStatus::kOk) continue;
+    fused += (with.inventory[0].position - scene.inventory[0].position).norm();
+    rays_only += (without.inventory[0].position - scene.inventory[0].position).norm();
+    ++located;
+  }
+  ASSERT_GE(located, 8);
+  EXPECT_LT(fused, 0.5 * rays_only) << fused / located << " vs " << rays_only / located << " m";
+}
+
+TEST(BestEstimatorTest, OwnCodePoseOptionsAreChecked) {
+  EstimatorOptions options;
+  options.fuse_code_pose = true;  // with the paper's pairwise position: refused
+  EXPECT_THROW(options.Check(), InputError);
+  options.position = PositionMethod::kReprojection;
+  EXPECT_NO_THROW(options.Check());
+  options.inventory_side_m = 0.0;
+  EXPECT_THROW(options.Check(), InputError);
+  ApplyMethodPreset("best", options);
+  EXPECT_TRUE(options.fuse_code_pose);
+  ApplyMethodPreset("paper", options);
+  EXPECT_FALSE(options.fuse_code_pose);
+}
+
+}  // namespace
+}  // namespace yardstick
