@@ -30,7 +30,7 @@ struct EstimateFlags {
   std::string pnp = "ippe";
   std::string method = "paper", position;
   bool no_dbscan = false, no_correction = false, quiet = false;
-  bool disambiguate = false, refine_pose = false, fuse_code_pose = false;
+  bool disambiguate = false, refine_pose = false, fuse_code_pose = false, consensus = false;
   double inventory_side_m = 0.2;
   double fps = 30.0;
   int jobs = 0;
@@ -55,6 +55,7 @@ int RunEstimate(EstimateFlags& flags) {
   if (!flags.position.empty()) options.position = ParsePositionMethod(flags.position);
   if (flags.disambiguate) options.disambiguate_pose = true;
   if (flags.fuse_code_pose) options.fuse_code_pose = true;
+  if (flags.consensus) options.reprojection_consensus = true;
   options.inventory_side_m = flags.inventory_side_m;
   if (flags.refine_pose) options.refine_pose = true;
   options.num_threads = flags.jobs;
@@ -130,7 +131,8 @@ void RegisterEstimateCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("--dbscan-min-pts", flags->options.dbscan_min_pts, "DBSCAN minPts (counts the point itself)")->default_val(3);
   cmd->add_option("--method", flags->method,
                   "paper (the defaults) | best (patterns, disambiguation, Ceres pose refinement, reprojection "
-                  "position with covariance: docs/best-estimator.md); single flags below add to it")
+                  "position with covariance, the code's own pose, consensus: docs/best-estimator.md); single "
+                  "flags below add to it")
       ->default_str("paper");
   cmd->add_option("--position", flags->position,
                   "pairwise (the paper's pair midpoints) | rays (O(n) least squares, covariance) | reprojection "
@@ -139,6 +141,8 @@ void RegisterEstimateCommand(CLI::App& app, CommandAction& action) {
   cmd->add_flag("--refine-pose", flags->refine_pose, "Refine each ground-code pose with Ceres (raw pixels, Huber loss)");
   cmd->add_flag("--fuse-code-pose", flags->fuse_code_pose,
                 "Add each inventory code's own PnP distance (its side known) to --position reprojection");
+  cmd->add_flag("--consensus", flags->consensus,
+                "Drop frames whose centre residual is an outlier at the --position reprojection solution, solve again");
   cmd->add_option("--inventory-side", flags->inventory_side_m, "Symbol side of the inventory codes, metres (for --fuse-code-pose)")
       ->capture_default_str();
   cmd->add_option("--jobs", flags->jobs, "Worker threads, 0 = all cores (output does not depend on it)")->default_val(0);

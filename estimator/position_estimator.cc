@@ -32,6 +32,9 @@ void EstimatorOptions::Check() const {
   if (fuse_code_pose && position != PositionMethod::kReprojection) {
     throw InputError("--fuse-code-pose needs --position reprojection");
   }
+  if (reprojection_consensus && position != PositionMethod::kReprojection) {
+    throw InputError("--consensus needs --position reprojection");
+  }
 }
 
 std::string_view ToString(PositionMethod method) {
@@ -56,6 +59,7 @@ void ApplyMethodPreset(std::string_view method, EstimatorOptions& options) {
     options.disambiguate_pose = false;
     options.refine_pose = false;
     options.fuse_code_pose = false;
+    options.reprojection_consensus = false;
     return;
   }
   if (method == "best") {
@@ -66,6 +70,7 @@ void ApplyMethodPreset(std::string_view method, EstimatorOptions& options) {
     options.disambiguate_pose = true;
     options.refine_pose = true;
     options.fuse_code_pose = true;
+    options.reprojection_consensus = true;
     return;
   }
   throw InputError("--method: '" + std::string(method) + "' is not one of paper, best");
@@ -341,7 +346,8 @@ EstimateResult EstimatePositions(const DetectionsHeader& header, const std::vect
     estimate.covariance = nearest.covariance;
     estimate.has_covariance = true;
     if (options.position == PositionMethod::kReprojection) {
-      const ReprojectionPositionOptions reprojection_options;
+      ReprojectionPositionOptions reprojection_options;
+      if (options.reprojection_consensus) reprojection_options.consensus_chi2 = 13.82;
       std::vector<CodeRange> ranges(options.fuse_code_pose ? kept_rays.size() : 0);
       ParallelFor(ranges.size(), options.num_threads, [&](size_t k) {
         ranges[k] = OwnRange(frames[kept_rays[k].frame].codes[kept_rays[k].code], camera, options);
@@ -369,6 +375,7 @@ EstimateResult EstimatePositions(const DetectionsHeader& header, const std::vect
       if (reprojected.valid) {
         estimate.position = reprojected.position;
         estimate.covariance = reprojected.covariance;
+        estimate.frames_used -= reprojected.rejected;
       }
     }
     triangulation_ms += Ms(t0, Clock::now());

@@ -50,6 +50,9 @@ struct EstimatorOptions {
   // --fuse-code-pose (needs --position reprojection): each sighting's own PnP on the inventory
   // code, whose side is known, adds the camera-to-code distance to the reprojection solve.
   bool fuse_code_pose = false;
+  // --consensus (needs --position reprojection): frames whose centre residual is an outlier at
+  // the solution (chi-square 2 dof > 13.82, the 99.9% point) are dropped and the code solved again.
+  bool reprojection_consensus = false;
   double inventory_side_m = 0.2;  // --inventory-side: the symbol side of the inventory codes
   // Report IPPE's second pose per frame even without disambiguation (eval's flip rate). Never
   // changes an estimate.
@@ -98,7 +101,7 @@ struct InventoryEstimate {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // world, valid when kOk
   int frames_seen = 0;     // frames in which it was decoded
   int frames_counted = 0;  // ... that also have a drone pose (DESIGN.md §5 "count")
-  int frames_used = 0;     // ... kept by DBSCAN (all counted frames without DBSCAN)
+  int frames_used = 0;     // ... kept by DBSCAN (all counted frames without DBSCAN), less --consensus's rejects
   int clusters = 0;        // DBSCAN clusters among the counted frames
   int64_t pairs_used = 0;
   // World-frame 3x3 covariance of `position` (m^2), from the ray or reprojection methods.

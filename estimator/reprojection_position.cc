@@ -19,6 +19,9 @@ void ReprojectionPositionOptions::Check() const {
   if (max_iterations < 1) throw InputError("reprojection position: max_iterations must be >= 1");
   if (!(min_sigma_px > 0.0)) throw InputError("reprojection position: min_sigma_px must be positive");
   if (max_lag < 0) throw InputError("reprojection position: max_lag must be >= 0");
+  if (!(consensus_chi2 >= 0.0) || !std::isfinite(consensus_chi2)) {
+    throw InputError("reprojection position: consensus_chi2 must be >= 0");
+  }
   if (!(pose_covariance_scale > 0.0) || !std::isfinite(pose_covariance_scale)) {
     throw InputError("reprojection position: pose_covariance_scale must be positive");
   }
@@ -142,6 +145,35 @@ double CalibrateSigma2(const std::vector<Linearised>& lin, double dof, double fl
   return hi;
 }
 
+// Whitened squared centre residual of one observation.
+double WhitenedChi2(const Linearised& l, double sigma2) {
+  const Eigen::Matrix2d S = sigma2 * Eigen::Matrix2d::Identity() + l.pose_part;
+  return l.residual.dot(S.ldlt().solve(l.residual));
+}
+
+// sigma_c^2 >= floor with the median whitened residual at the chi-square (2 dof) median, 1.386:
+// a noise level the outliers do not set.
+double CalibrateSigma2OnMedian(const std::vector<Linearised>& lin, double floor2) {
+  const auto median_at = [&](double sigma2) {
+    std::vector<double> r2;
+    for (const Linearised& l : lin) {
+      if (l.ok) r2.push_back(WhitenedChi2(l, sigma2));
+    }
+    if (r2.empty()) return 0.0;
+    std::nth_element(r2.begin(), r2.begin() + r2.size() / 2, r2.end());
+    return r2[r2.size() / 2];
+  };
+  constexpr double kChi2Median2Dof = 1.386;
+  if (median_at(floor2) <= kChi2Median2Dof) return floor2;
+  double lo = floor2, hi = std::max(1.0, floor2);
+  while (median_at(hi) > kChi2Median2Dof && hi < 1e8) hi *= 4.0;
+  for (int i = 0; i < 50; ++i) {
+    const double mid = std::sqrt(lo * hi);
+    (median_at(mid) > kChi2Median2Dof ? lo : hi) = mid;
+  }
+  return hi;
+}
+
 bool Solve(const std::vector<PositionObservation>& obs, const std::vector<Linearised>& lin, const CameraModel& camera,
            double sigma2, const ReprojectionPositionOptions& options, Eigen::Vector3d& X) {
   ceres::Problem::Options problem_options;
@@ -199,19 +231,49 @@ ReprojectionPositionResult EstimatePositionByReprojection(const std::vector<Posi
   if (obs.size() < 2 || !initial.allFinite()) return result;
   Eigen::Vector3d X = initial;
   const double floor2 = options.min_sigma_px * options.min_sigma_px;
+  std::vector<char> rejected(obs.size(), 0);
+  const auto linearise = [&](const Eigen::Vector3d& at) {
+    std::vector<Linearised> lin =
+        LineariseAll(obs, camera, at, options.pose_covariance_scale, options.range_variance_scale);
+    for (size_t i = 0; i < lin.size(); ++i) lin[i].ok = lin[i].ok && !rejected[i];
+    return lin;
+  };
+  const auto count_used = [](const std::vector<Linearised>& lin) {
+    int used = 0;
+    for (const Linearised& l : lin) used += l.ok;
+    return used;
+  };
   // Calibrate sigma_c at the start, solve, recalibrate at the solution and solve again.
   double sigma2 = 0.25;
   for (int round = 0; round < 2; ++round) {
-    std::vector<Linearised> lin = LineariseAll(obs, camera, X, options.pose_covariance_scale, options.range_variance_scale);
-    int used = 0;
-    for (const Linearised& l : lin) used += l.ok;
+    std::vector<Linearised> lin = linearise(X);
+    const int used = count_used(lin);
     if (used < 2) return result;
     sigma2 = CalibrateSigma2(lin, 2.0 * used - 3.0, floor2);
     if (!Solve(obs, lin, camera, sigma2, options, X)) return result;
   }
-  std::vector<Linearised> lin = LineariseAll(obs, camera, X, options.pose_covariance_scale, options.range_variance_scale);
-  int used = 0;
-  for (const Linearised& l : lin) used += l.ok;
+  if (options.consensus_chi2 > 0.0) {
+    for (int pass = 0; pass < 3; ++pass) {
+      const std::vector<Linearised> lin = linearise(X);
+      const double robust_sigma2 = CalibrateSigma2OnMedian(lin, floor2);
+      int dropped = 0;
+      for (size_t i = 0; i < lin.size(); ++i) {
+        if (lin[i].ok && WhitenedChi2(lin[i], robust_sigma2) > options.consensus_chi2) {
+          rejected[i] = 1;
+          ++dropped;
+        }
+      }
+      if (dropped == 0) break;
+      result.rejected += dropped;
+      std::vector<Linearised> kept = linearise(X);
+      const int used = count_used(kept);
+      if (used < 2) return result;
+      sigma2 = CalibrateSigma2(kept, 2.0 * used - 3.0, floor2);
+      if (!Solve(obs, kept, camera, sigma2, options, X)) return result;
+    }
+  }
+  std::vector<Linearised> lin = linearise(X);
+  const int used = count_used(lin);
   if (used < 2) return result;
   sigma2 = CalibrateSigma2(lin, 2.0 * used - 3.0, floor2);
 

@@ -53,6 +53,11 @@ struct ReprojectionPositionOptions {
   // the pattern points' correlated errors, and its distance errs slightly more (calibrated as
   // the scale above).
   double range_variance_scale = 3.0;
+  // Consensus beyond DBSCAN and Huber (--consensus): after the solve, a frame whose whitened
+  // centre residual exceeds this chi-square (2 dof) is dropped and the position solved again,
+  // up to 3 times. The centre noise for the test is calibrated on the median residual, so
+  // the outliers themselves do not widen it. 0 = off; 13.82 is the 99.9% point.
+  double consensus_chi2 = 0.0;
   void Check() const;  // throws InputError naming the field
 };
 
@@ -64,6 +69,7 @@ struct ReprojectionPositionResult {
   double inflation = 1.0;           // the autocorrelation factor applied
   double rms_px = 0.0;              // raw-pixel RMS residual
   int observations = 0;
+  int rejected = 0;                 // observations dropped by the consensus
 };
 
 // Observations in frame order (the autocorrelation reads them as a sequence).

@@ -128,7 +128,9 @@ std::vector<BeyondPaperRow> BeyondPaperRows(const AblationOptions& options) {
   o.position = PositionMethod::kReprojection;
   add("+ Ceres reprojection position", "reprojection");
   o.fuse_code_pose = true;
-  add("+ inventory code's own pose (best)", "best");
+  add("+ inventory code's own pose", "own_pose");
+  o.reprojection_consensus = true;
+  add("+ reprojection consensus (best)", "best");
   return rows;
 }
 

@@ -359,10 +359,15 @@ TEST(BestEstimatorTest, OwnCodePoseOptionsAreChecked) {
   EXPECT_NO_THROW(options.Check());
   options.inventory_side_m = 0.0;
   EXPECT_THROW(options.Check(), InputError);
+  options.inventory_side_m = 0.2;
+  options.position = PositionMethod::kPairwise;
+  options.fuse_code_pose = false;
+  options.reprojection_consensus = true;  // also needs the reprojection position
+  EXPECT_THROW(options.Check(), InputError);
   ApplyMethodPreset("best", options);
-  EXPECT_TRUE(options.fuse_code_pose);
+  EXPECT_TRUE(options.fuse_code_pose && options.reprojection_consensus);
   ApplyMethodPreset("paper", options);
-  EXPECT_FALSE(options.fuse_code_pose);
+  EXPECT_FALSE(options.fuse_code_pose || options.reprojection_consensus);
 }
 
 }  // namespace

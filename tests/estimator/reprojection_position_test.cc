@@ -92,12 +92,47 @@ TEST(ReprojectionPositionTest, SharedPoseErrorsNeedTheirCorrelation) {
   EXPECT_LT(coverage, 0.995);
 }
 
+// A few frames whose centre is a few pixels off (a misread, a neighbour's centre): Huber only
+// down-weights them; the consensus drops exactly those and recovers the clean accuracy.
+TEST(ReprojectionPositionTest, ConsensusDropsOutlierFrames) {
+  const CameraModel camera = CameraModel::FromFieldOfView(1440, 1440, 70.0);
+  const Eigen::Vector3d X(-2.2, 0.3, 0.8);
+  const std::vector<Pose> T_world_camera = testing::OrbitPoses(40, 0.8, 1.3, -20.0, 40.0, 1.6);
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::vector<PositionObservation> observations;
+  for (size_t f = 0; f < T_world_camera.size(); ++f) {
+    PositionObservation o;
+    o.T_camera_world = T_world_camera[f].inverse(Eigen::Isometry);
+    o.pixel = camera.Project(o.T_camera_world * X) + 0.05 * Eigen::Vector2d(normal(rng), normal(rng));
+    if (f % 10 == 3) o.pixel += Eigen::Vector2d(6.0, -4.0);  // 4 outliers, all the same way
+    o.timestamp_s = static_cast<double>(f) / 30.0;
+    observations.push_back(o);
+  }
+  ReprojectionPositionOptions huber_only;
+  ReprojectionPositionOptions consensus;
+  consensus.consensus_chi2 = 13.82;
+  const Eigen::Vector3d start = X + Eigen::Vector3d(0.01, -0.01, 0.01);
+  const ReprojectionPositionResult soft = EstimatePositionByReprojection(observations, camera, start, huber_only);
+  const ReprojectionPositionResult hard = EstimatePositionByReprojection(observations, camera, start, consensus);
+  ASSERT_TRUE(soft.valid && hard.valid);
+  EXPECT_EQ(soft.rejected, 0);
+  EXPECT_EQ(hard.rejected, 4);
+  EXPECT_LT((hard.position - X).norm(), 0.3 * (soft.position - X).norm());
+  // Clean data: nothing is dropped.
+  for (size_t f = 3; f < observations.size(); f += 10) observations[f].pixel -= Eigen::Vector2d(6.0, -4.0);
+  EXPECT_EQ(EstimatePositionByReprojection(observations, camera, start, consensus).rejected, 0);
+}
+
 TEST(ReprojectionPositionTest, RefusesBadCorrelationOptions) {
   ReprojectionPositionOptions options;
   options.pose_covariance_scale = 0.0;
   EXPECT_ANY_THROW(options.Check());
   options = ReprojectionPositionOptions{};
   options.pose_correlation_time_s = -1.0;
+  EXPECT_ANY_THROW(options.Check());
+  options = ReprojectionPositionOptions{};
+  options.consensus_chi2 = -1.0;
   EXPECT_ANY_THROW(options.Check());
 }
 
