@@ -30,7 +30,8 @@ struct EstimateFlags {
   std::string pnp = "ippe";
   std::string method = "paper", position;
   bool no_dbscan = false, no_correction = false, quiet = false;
-  bool disambiguate = false, refine_pose = false, fuse_code_pose = false, consensus = false;
+  bool disambiguate = false, refine_pose = false, fuse_code_pose = false, consensus = false, all_references = false;
+  std::string site_map;
   double inventory_side_m = 0.2;
   double fps = 30.0;
   int jobs = 0;
@@ -56,6 +57,8 @@ int RunEstimate(EstimateFlags& flags) {
   if (flags.disambiguate) options.disambiguate_pose = true;
   if (flags.fuse_code_pose) options.fuse_code_pose = true;
   if (flags.consensus) options.reprojection_consensus = true;
+  if (flags.all_references) options.references.all_references = true;
+  if (!flags.site_map.empty()) options.references.site_map = ReadSiteMap(flags.site_map);
   options.inventory_side_m = flags.inventory_side_m;
   if (flags.refine_pose) options.refine_pose = true;
   options.num_threads = flags.jobs;
@@ -131,7 +134,7 @@ void RegisterEstimateCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("--dbscan-min-pts", flags->options.dbscan_min_pts, "DBSCAN minPts (counts the point itself)")->default_val(3);
   cmd->add_option("--method", flags->method,
                   "paper (the defaults) | best (patterns, disambiguation, Ceres pose refinement, reprojection "
-                  "position with covariance, the code's own pose, consensus: docs/best-estimator.md); single "
+                  "position with covariance, the code's own pose, consensus, every reference code: docs/best-estimator.md); single "
                   "flags below add to it")
       ->default_str("paper");
   cmd->add_option("--position", flags->position,
@@ -143,6 +146,10 @@ void RegisterEstimateCommand(CLI::App& app, CommandAction& action) {
                 "Add each inventory code's own PnP distance (its side known) to --position reprojection");
   cmd->add_flag("--consensus", flags->consensus,
                 "Drop frames whose centre residual is an outlier at the --position reprojection solution, solve again");
+  cmd->add_flag("--all-references", flags->all_references,
+                "Solve each frame's pose from every decoded ground code at once, not only the largest");
+  cmd->add_option("--site-map", flags->site_map,
+                  "JSON of reference codes' full world poses by id (codes on walls or racks; docs/best-estimator.md)");
   cmd->add_option("--inventory-side", flags->inventory_side_m, "Symbol side of the inventory codes, metres (for --fuse-code-pose)")
       ->capture_default_str();
   cmd->add_option("--jobs", flags->jobs, "Worker threads, 0 = all cores (output does not depend on it)")->default_val(0);

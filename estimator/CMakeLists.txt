@@ -12,6 +12,7 @@ add_library(yardstick_estimator
   position_estimator.cc
   ray_least_squares.cc
   reprojection_position.cc
+  site_map.cc
   triangulation.cc
 )
 add_library(yardstick::estimator ALIAS yardstick_estimator)

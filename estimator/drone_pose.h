@@ -16,6 +16,7 @@
 #include "estimator/detection.h"
 #include "estimator/pnp.h"
 #include "estimator/pose_refinement.h"
+#include "estimator/site_map.h"
 
 namespace yardstick {
 
@@ -62,6 +63,7 @@ struct FramePose {
   double rms_reprojection_px = 0.0;
   Pose T_world_marker = Pose::Identity();   // the ground code's pose (from its payload), when kOk
   int correspondences = 0;                  // PnP points used
+  int references = 0;                       // reference codes whose points went into the PnP (>= 1 when kOk)
   // IPPE's other solution for the same ground code (EstimateFramePose with keep_alternative).
   bool has_alternative = false;
   Pose T_camera_marker_alternative = Pose::Identity();
@@ -77,13 +79,33 @@ struct FramePose {
 // T_world_camera = T_world_marker * T_camera_marker^-1.
 Pose CameraPoseInWorld(const Pose& T_world_marker, const Pose& T_camera_marker);
 
+// Reference codes beyond the paper's single ground code (docs/best-estimator.md).
+struct ReferenceOptions {
+  // --all-references: every decoded ground code of the frame in one PnP, not only the largest.
+  bool all_references = false;
+  // --site-map: full poses by ground-code id (codes on walls or racks); others use their payload.
+  SiteMap site_map;
+};
+
+// The PnP correspondences of a frame's reference codes in the marker frame of codes.ground[primary]:
+// its own keypoints, and with all_references those of every other decoded ground code mapped
+// through the two world poses, when that code alone puts the camera where the primary does
+// (within 5 cm + 5% of the range and 0.05 rad). Pattern points are gated per code. `codes_used`
+// receives how many codes went in.
+Correspondences ReferenceCorrespondences(const FrameDetections& frame, const ClassifiedCodes& codes, size_t primary,
+                                         const CameraModel& camera, KeypointSet keypoints, PnpMethod method,
+                                         const ReferenceOptions& references, int* codes_used = nullptr);
+
 // The drone's pose in one frame. When several ground codes are decoded, the largest in the
 // image is used (it has the most pixels per metre, so the best-conditioned pose); when its PnP
 // fails, the next largest, and so on. The choice depends on the detections alone, so it is
 // deterministic.
 // With keep_alternative, IPPE's second solution is kept too (for pose_ambiguity.h).
+// With all_references the largest code's frame carries the others' points too; when they are not
+// coplanar with it (a site map's wall codes), SQPnP solves them and there is no alternative.
 FramePose EstimateFramePose(const FrameDetections& frame, const ClassifiedCodes& codes, const CameraModel& camera,
-                            KeypointSet keypoints, PnpMethod method, bool keep_alternative = false);
+                            KeypointSet keypoints, PnpMethod method, bool keep_alternative = false,
+                            const ReferenceOptions& references = {});
 
 // Swaps the chosen pose and the alternative (all derived fields follow).
 void SwapWithAlternative(FramePose& pose);

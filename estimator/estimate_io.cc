@@ -39,6 +39,11 @@ Json EstimateToJson(const DetectionsHeader& header, const EstimatorOptions& opti
   variant["position"] = ToString(options.position);
   variant["disambiguate_pose"] = options.disambiguate_pose;
   variant["refine_pose"] = options.refine_pose;
+  variant["fuse_code_pose"] = options.fuse_code_pose;
+  if (options.fuse_code_pose) variant["inventory_side_m"] = Finite(options.inventory_side_m, "inventory_side_m");
+  variant["consensus"] = options.reprojection_consensus;
+  variant["all_references"] = options.references.all_references;
+  variant["site_map_references"] = options.references.site_map.size();
 
   int estimated = 0;
   for (const InventoryEstimate& e : result.inventory) estimated += e.status == InventoryStatus::kOk;
@@ -64,6 +69,7 @@ Json EstimateToJson(const DetectionsHeader& header, const EstimatorOptions& opti
       frame["ground"] = f.pose.ground_payload;
       frame["T_world_camera"] = FinitePose(f.pose.T_world_camera, "T_world_camera");
       frame["reprojection_rms_px"] = Finite(f.pose.rms_reprojection_px, "reprojection_rms_px");
+      if (f.pose.references > 1) frame["references"] = f.pose.references;  // --all-references joined more codes
       if (f.pose.has_alternative) {
         frame["T_world_camera_alternative"] = FinitePose(f.pose.T_world_camera_alternative, "T_world_camera_alternative");
         frame["reprojection_rms_alternative_px"] = Finite(f.pose.rms_alternative_px, "reprojection_rms_alternative_px");

@@ -60,6 +60,7 @@ void ApplyMethodPreset(std::string_view method, EstimatorOptions& options) {
     options.refine_pose = false;
     options.fuse_code_pose = false;
     options.reprojection_consensus = false;
+    options.references.all_references = false;
     return;
   }
   if (method == "best") {
@@ -71,6 +72,7 @@ void ApplyMethodPreset(std::string_view method, EstimatorOptions& options) {
     options.refine_pose = true;
     options.fuse_code_pose = true;
     options.reprojection_consensus = true;
+    options.references.all_references = true;
     return;
   }
   throw InputError("--method: '" + std::string(method) + "' is not one of paper, best");
@@ -149,7 +151,8 @@ EstimateResult EstimatePositions(const DetectionsHeader& header, const std::vect
   ParallelFor(frames.size(), options.num_threads, [&](size_t f) {
     classified[f] = ClassifyCodes(frames[f]);
     result.frames[f].pose = EstimateFramePose(frames[f], classified[f], camera, options.keypoints, options.pnp,
-                                              options.disambiguate_pose || options.keep_pose_alternatives);
+                                              options.disambiguate_pose || options.keep_pose_alternatives,
+                                              options.references);
   });
   for (size_t f = 0; f < frames.size(); ++f) {
     const FrameDetections& frame = frames[f];
@@ -213,12 +216,13 @@ EstimateResult EstimatePositions(const DetectionsHeader& header, const std::vect
     ParallelFor(result.frames.size(), options.num_threads, [&](size_t f) {
       FramePose& pose = result.frames[f].pose;
       if (pose.status != FramePoseStatus::kOk) return;
-      GroundPayload ground;
-      for (const ClassifiedCodes::Ground& g : classified[f].ground) {
-        if (g.code == pose.ground_code) ground = g.payload;
+      size_t primary = 0;
+      for (size_t g = 0; g < classified[f].ground.size(); ++g) {
+        if (classified[f].ground[g].code == pose.ground_code) primary = g;
       }
-      const Correspondences points =
-          KeypointCorrespondences(frames[f].codes[pose.ground_code], options.keypoints, ground.side_mm / 1000.0);
+      // The points the pose was solved from (gated, every reference code with --all-references).
+      const Correspondences points = ReferenceCorrespondences(frames[f], classified[f], primary, camera, options.keypoints,
+                                                              result.pnp_used, options.references);
       refined[f] = RefineMarkerPose(points.object, points.image, camera, pose.T_camera_marker, refine);
       if (!refined[f].ok || !options.refine_pose) return;
       const Pose T_world_camera = CameraPoseInWorld(pose.T_world_marker, refined[f].T_camera_marker);

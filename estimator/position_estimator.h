@@ -53,6 +53,9 @@ struct EstimatorOptions {
   // --consensus (needs --position reprojection): frames whose centre residual is an outlier at
   // the solution (chi-square 2 dof > 13.82, the 99.9% point) are dropped and the code solved again.
   bool reprojection_consensus = false;
+  // --all-references / --site-map: every decoded reference code in each frame's PnP, and full
+  // poses for codes on walls or racks (estimator/site_map.h).
+  ReferenceOptions references;
   double inventory_side_m = 0.2;  // --inventory-side: the symbol side of the inventory codes
   // Report IPPE's second pose per frame even without disambiguation (eval's flip rate). Never
   // changes an estimate.

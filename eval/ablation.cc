@@ -130,7 +130,9 @@ std::vector<BeyondPaperRow> BeyondPaperRows(const AblationOptions& options) {
   o.fuse_code_pose = true;
   add("+ inventory code's own pose", "own_pose");
   o.reprojection_consensus = true;
-  add("+ reprojection consensus (best)", "best");
+  add("+ reprojection consensus", "consensus");
+  o.references.all_references = true;
+  add("+ every reference code (best)", "best");
   return rows;
 }
 

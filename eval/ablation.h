@@ -85,7 +85,7 @@ struct BeyondPaperRow {
 
 // The switches, cumulative: Proposed (data zone, IPPE), + disambiguation, + pattern points,
 // + Ceres pose refinement, + O(n) rays, + Ceres reprojection position, + the inventory code's own
-// pose, + reprojection consensus (= `--method best`).
+// pose, + reprojection consensus, + every reference code (= `--method best`).
 std::vector<BeyondPaperRow> BeyondPaperRows(const AblationOptions& options);
 // Runs them (reads each run's groundtruth.txt for the flip rate when it exists).
 std::vector<BeyondPaperRow> RunBeyondPaperAblation(const std::vector<AblationRun>& runs, const AblationOptions& options);

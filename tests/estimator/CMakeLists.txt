@@ -9,6 +9,7 @@ yardstick_add_test(estimator_test
     pnp_test.cc
     position_estimator_test.cc
     reprojection_position_test.cc
+    references_test.cc
     synthetic_detections.cc
     triangulation_test.cc
   LIBS yardstick::estimator yardstick::core)

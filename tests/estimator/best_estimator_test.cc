@@ -365,9 +365,9 @@ TEST(BestEstimatorTest, OwnCodePoseOptionsAreChecked) {
   options.reprojection_consensus = true;  // also needs the reprojection position
   EXPECT_THROW(options.Check(), InputError);
   ApplyMethodPreset("best", options);
-  EXPECT_TRUE(options.fuse_code_pose && options.reprojection_consensus);
+  EXPECT_TRUE(options.fuse_code_pose && options.reprojection_consensus && options.references.all_references);
   ApplyMethodPreset("paper", options);
-  EXPECT_FALSE(options.fuse_code_pose || options.reprojection_consensus);
+  EXPECT_FALSE(options.fuse_code_pose || options.reprojection_consensus || options.references.all_references);
 }
 
 }  // namespace

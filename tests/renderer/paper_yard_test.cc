@@ -49,5 +49,41 @@ TEST(PaperYardTest, EveryInventoryCodeIsCoVisibleWithTheGroundCode) {
   }
 }
 
+// scenes/paper_yard_references.yaml: four floor references and one upright, each readable in a
+// useful share of the flight (docs/best-estimator.md measures --all-references on it).
+TEST(PaperYardTest, ReferencesSceneShowsEveryReference) {
+  const Scene scene =
+      LoadSceneFile(std::filesystem::path(YARDSTICK_SOURCE_DIR) / "scenes" / "paper_yard_references.yaml", 3);
+  const Trajectory trajectory(scene.trajectory);
+  std::vector<const MarkerSpec*> references;
+  int inventory = 0;
+  for (const MarkerSpec& m : scene.markers) {
+    if (m.kind == MarkerKind::kGround) references.push_back(&m);
+    inventory += m.kind == MarkerKind::kInventory ? 1 : 0;
+  }
+  EXPECT_EQ(inventory, 50);
+  ASSERT_EQ(references.size(), 5u);
+  EXPECT_EQ(references.back()->payload, "YS1:G:R1:+1300:+0:+500:0:200");
+  EXPECT_NEAR(references.back()->T_world_marker.linear()(2, 1), 1.0, 1e-12);  // upright: marker y is world z
+  std::vector<int> readable(references.size(), 0);
+  int two_or_more = 0;
+  for (int i = 0; i < scene.frame_count; ++i) {
+    const Pose pose = trajectory.PoseAt(i / scene.fps);
+    int in_frame = 0;
+    for (size_t r = 0; r < references.size(); ++r) {
+      const bool ok = Readable(ProjectMarker(*references[r], pose, scene.camera));
+      readable[r] += ok;
+      in_frame += ok;
+    }
+    two_or_more += in_frame >= 2;
+  }
+  std::printf("paper_yard_references: readable frames per reference");
+  for (int n : readable) std::printf(" %d", n);
+  std::printf("; %d frames with two or more\n", two_or_more);
+  for (size_t r = 0; r + 1 < references.size(); ++r) EXPECT_GE(readable[r], 150) << references[r]->payload;
+  EXPECT_GE(readable.back(), 20) << "the upright reference";
+  EXPECT_GE(two_or_more, 200);
+}
+
 }  // namespace
 }  // namespace yardstick
