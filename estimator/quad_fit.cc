@@ -16,8 +16,19 @@ QuadFitResult FitQuads(const cv::Mat& mask, double min_area_px, double epsilon_f
     std::vector<cv::Point> approx;
     cv::approxPolyDP(contour, approx, epsilon_fraction * cv::arcLength(contour, true), true);
     if (approx.size() != 4 || !cv::isContourConvex(approx)) {
-      ++result.rejected_not_quad;
-      continue;
+      // A dent or a bump (a neighbour touching the mask, a notch at a corner) leaves the paper's
+      // fit with 5+ vertices: the convex hull, simplified with growing eps, still finds the quad.
+      std::vector<cv::Point> hull;
+      cv::convexHull(contour, hull);
+      approx.clear();
+      for (double eps = epsilon_fraction; eps <= 2.0 * epsilon_fraction + 1e-12 && approx.size() != 4; eps += epsilon_fraction) {
+        cv::approxPolyDP(hull, approx, eps * cv::arcLength(hull, true), true);
+      }
+      if (approx.size() != 4 || !cv::isContourConvex(approx)) {
+        ++result.rejected_not_quad;
+        continue;
+      }
+      ++result.recovered_from_hull;
     }
     ImageQuad quad;
     for (int i = 0; i < 4; ++i) quad[i] = cv::Point2d(approx[i]);
