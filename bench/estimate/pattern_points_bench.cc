@@ -70,9 +70,10 @@ void Print(const char* name, Errors e, const std::string& extra = "") {
   std::printf("%s\n", extra.c_str());
 }
 
-// The renderer draws module boundaries on grid lines 2, 8 and 20 (both directions) about one
-// texel of the sampled mip level late (0.12-0.25 module; measured, all other lines within
-// 0.02): points on them are counted apart too, so that the locator's own error is visible.
+// With anisotropic filtering on the markers, the renderer drew module boundaries on grid lines
+// 2, 8 and 20 (both directions) about one texel of the sampled mip level late (0.12-0.25
+// module; docs/renderer-backend.md). It no longer uses it; points on those lines are still
+// counted apart, so that a return of that artefact shows.
 bool OnDisplacedLine(const Eigen::Vector2d& sheet) {
   const auto displaced = [](double x) { return x == 2.0 || x == 8.0 || x == 20.0; };
   return displaced(sheet.x()) || displaced(sheet.y());
