@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include <opencv2/calib3d.hpp>
@@ -174,17 +175,33 @@ Candidate SolveOnce(const std::vector<cv::Point3d>& object, const std::vector<cv
 
 namespace {
 
-// Undistorted pixels of raw ones (through K again, so solvers keep their usual scale; without
-// distortion the pixels pass through untouched). False on a non-finite point.
-bool PrepareInput(const std::vector<Eigen::Vector3d>& object_points, const std::vector<Eigen::Vector2d>& image_pixels,
-                  const CameraModel& camera, std::vector<cv::Point3d>& object, std::vector<cv::Point2d>& image) {
-  if (object_points.size() != image_pixels.size() || object_points.size() < 4) return false;
+// What every solve starts from: the points as OpenCV takes them, with undistorted pixels
+// (through K again, so solvers keep their usual scale; without distortion the pixels pass
+// through untouched), the camera matrix, and the method (IPPE_SQUARE needs exactly 4 points,
+// IPPE takes any planar set).
+struct SolverInput {
+  std::vector<cv::Point3d> object;
+  std::vector<cv::Point2d> image;
+  cv::Matx33d K;
+  PnpMethod method = PnpMethod::kIppe;
+};
+
+// Empty on mismatched sizes, fewer than 4 points or a non-finite point.
+std::optional<SolverInput> PrepareInput(const std::vector<Eigen::Vector3d>& object_points,
+                                        const std::vector<Eigen::Vector2d>& image_pixels, const CameraModel& camera,
+                                        PnpMethod method) {
+  if (object_points.size() != image_pixels.size() || object_points.size() < 4) return std::nullopt;
+  SolverInput input;
+  input.K = cv::Matx33d(camera.fx, 0, camera.cx, 0, camera.fy, camera.cy, 0, 0, 1);
+  input.method = method == PnpMethod::kIppeSquare && object_points.size() != 4 ? PnpMethod::kIppe : method;
+  std::vector<cv::Point3d>& object = input.object;
+  std::vector<cv::Point2d>& image = input.image;
   object.resize(object_points.size());
   image.resize(object_points.size());
   for (size_t i = 0; i < object_points.size(); ++i) {
     const Eigen::Vector3d& p = object_points[i];
     const Eigen::Vector2d& q = image_pixels[i];
-    if (!p.allFinite() || !q.allFinite()) return false;
+    if (!p.allFinite() || !q.allFinite()) return std::nullopt;
     object[i] = cv::Point3d(p.x(), p.y(), p.z());
     if (camera.HasDistortion()) {
       const Eigen::Vector2d n = camera.Undistort(Eigen::Vector2d((q.x() - camera.cx) / camera.fx,
@@ -193,9 +210,9 @@ bool PrepareInput(const std::vector<Eigen::Vector3d>& object_points, const std::
     } else {
       image[i] = cv::Point2d(q.x(), q.y());
     }
-    if (!std::isfinite(image[i].x) || !std::isfinite(image[i].y)) return false;
+    if (!std::isfinite(image[i].x) || !std::isfinite(image[i].y)) return std::nullopt;
   }
-  return true;
+  return input;
 }
 
 // The marker frame turned by pi about x, (x, y, z) -> (x, -y, -z), and reversed point order
@@ -244,18 +261,16 @@ PnpResult ToResult(const Candidate& c) {
 PnpResult SolveMarkerPose(const std::vector<Eigen::Vector3d>& object_points,
                           const std::vector<Eigen::Vector2d>& image_pixels, const CameraModel& camera,
                           PnpMethod method) {
-  PnpResult result;
-  std::vector<cv::Point3d> object;
-  std::vector<cv::Point2d> image;
-  if (!PrepareInput(object_points, image_pixels, camera, object, image)) {
+  const std::optional<SolverInput> input = PrepareInput(object_points, image_pixels, camera, method);
+  if (!input) {
+    PnpResult result;
     result.status = PnpStatus::kInvalidInput;
     return result;
   }
-  if (method == PnpMethod::kIppeSquare && object.size() != 4) method = PnpMethod::kIppe;
-  const cv::Matx33d K(camera.fx, 0, camera.cx, 0, camera.fy, camera.cy, 0, 0, 1);
-  Candidate best = SolveOnce(object, image, K, OpenCvFlag(method));
+  const auto& [object, image, K, solver] = *input;
+  Candidate best = SolveOnce(object, image, K, OpenCvFlag(solver));
 
-  if (method == PnpMethod::kIppe || method == PnpMethod::kIppeSquare) {
+  if (solver == PnpMethod::kIppe || solver == PnpMethod::kIppeSquare) {
     // OpenCV 4.6's IPPE turns its rotation matrix into a vector with w / (2 sin w), which is
     // singular at w = pi: a camera straight over the code (a nadir view, any yaw) comes back
     // with a wrong rotation and a reprojection error of many pixels. Solving again in a marker
@@ -264,7 +279,7 @@ PnpResult SolveMarkerPose(const std::vector<Eigen::Vector3d>& object_points,
     std::vector<cv::Point3d> turned_object;
     std::vector<cv::Point2d> turned_image;
     Turn(object, image, turned_object, turned_image);
-    Candidate turned = SolveOnce(turned_object, turned_image, K, OpenCvFlag(method));
+    Candidate turned = SolveOnce(turned_object, turned_image, K, OpenCvFlag(solver));
     if (turned.status == PnpStatus::kOk) {
       // p_camera = R' F p + t with F = diag(1, -1, -1).
       turned.T_camera_marker.linear() = turned.T_camera_marker.linear() * kTurn;
@@ -299,21 +314,19 @@ PnpCandidates SolveMarkerPoseCandidates(const std::vector<Eigen::Vector3d>& obje
     if (one.status == PnpStatus::kOk) out.solutions.push_back(one);
     return out;
   }
-  std::vector<cv::Point3d> object;
-  std::vector<cv::Point2d> image;
-  if (!PrepareInput(object_points, image_pixels, camera, object, image)) {
+  const std::optional<SolverInput> input = PrepareInput(object_points, image_pixels, camera, method);
+  if (!input) {
     out.status = PnpStatus::kInvalidInput;
     return out;
   }
-  if (method == PnpMethod::kIppeSquare && object.size() != 4) method = PnpMethod::kIppe;
-  const cv::Matx33d K(camera.fx, 0, camera.cx, 0, camera.fy, camera.cy, 0, 0, 1);
+  const auto& [object, image, K, solver] = *input;
   // Both frames (see SolveMarkerPose on the nadir singularity): up to four candidates, of
   // which two are the good versions of IPPE's two solutions.
-  std::vector<Candidate> all = SolveAll(object, image, K, OpenCvFlag(method));
+  std::vector<Candidate> all = SolveAll(object, image, K, OpenCvFlag(solver));
   std::vector<cv::Point3d> turned_object;
   std::vector<cv::Point2d> turned_image;
   Turn(object, image, turned_object, turned_image);
-  for (Candidate c : SolveAll(turned_object, turned_image, K, OpenCvFlag(method))) {
+  for (Candidate c : SolveAll(turned_object, turned_image, K, OpenCvFlag(solver))) {
     if (c.status == PnpStatus::kOk) c.T_camera_marker.linear() = c.T_camera_marker.linear() * kTurn;
     all.push_back(c);
   }

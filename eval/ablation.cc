@@ -315,25 +315,28 @@ std::string AblationCsv(const std::vector<AblationCell>& cells, const std::vecto
   return csv.str();
 }
 
+namespace {
+
+// The error statistics every ablation row carries, for the table and the regression check.
+Json StatsJson(const ErrorStats& e, int codes) {
+  return {{"mean_m", e.mean}, {"sd_m", e.sd},    {"median_m", e.median}, {"p90_m", e.p90},
+          {"max_m", e.max},   {"located", e.count}, {"codes", codes}};
+}
+
+}  // namespace
+
 Json AblationJson(const std::vector<AblationCell>& cells, const std::vector<std::string>& findings,
                   const std::vector<AblationRun>& runs, const std::vector<BeyondPaperRow>& beyond) {
   Json rows = Json::array();
   for (const AblationCell& cell : cells) {
     const PaperFigure paper = PaperTable2(*cell.variant, cell.keypoints);
     const Json per_code = PerCodeJson(cell.per_code, cell.per_code_run, /*with_mahalanobis=*/false);
-    const ErrorStats& e = cell.errors;
     rows.push_back({{"variant", cell.variant->key},
                     {"keypoints", std::string(ToString(cell.keypoints))},
-                    {"pnp", std::string(ToString(cell.pnp))},
-                    {"mean_m", e.mean},
-                    {"sd_m", e.sd},
-                    {"median_m", e.median},
-                    {"p90_m", e.p90},
-                    {"max_m", e.max},
-                    {"located", e.count},
-                    {"codes", cell.codes},
-                    {"paper", {{"mean_m", paper.mean}, {"sd_m", paper.sd}}},
-                    {"per_code", per_code}});
+                    {"pnp", std::string(ToString(cell.pnp))}});
+    rows.back().update(StatsJson(cell.errors, cell.codes));
+    rows.back()["paper"] = {{"mean_m", paper.mean}, {"sd_m", paper.sd}};
+    rows.back()["per_code"] = per_code;
   }
   Json run_list = Json::array();
   for (const AblationRun& run : runs) {
@@ -344,7 +347,6 @@ Json AblationJson(const std::vector<AblationCell>& cells, const std::vector<std:
     Json extra = Json::array();
     for (const BeyondPaperRow& row : beyond) {
       const Json per_code = PerCodeJson(row.per_code, row.per_code_run, /*with_mahalanobis=*/true);
-      const ErrorStats& e = row.errors;
       extra.push_back({{"key", row.key},
                        {"name", row.name},
                        {"keypoints", std::string(ToString(row.options.keypoints))},
@@ -352,20 +354,18 @@ Json AblationJson(const std::vector<AblationCell>& cells, const std::vector<std:
                        {"position", std::string(ToString(row.options.position))},
                        {"disambiguate_pose", row.options.disambiguate_pose},
                        {"refine_pose", row.options.refine_pose},
-                       {"mean_m", e.mean},
-                       {"sd_m", e.sd},
-                       {"median_m", e.median},
-                       {"p90_m", e.p90},
-                       {"max_m", e.max},
-                       {"located", e.count},
-                       {"codes", row.codes},
-                       {"with_covariance", row.with_covariance},
-                       {"inside_95", row.inside_95},
-                       {"coverage", row.coverage()},
-                       {"flips", row.flips},
-                       {"frames_with_alternative", row.frames_with_alternative},
-                       {"flip_rate", row.flip_rate()},
-                       {"per_code", per_code}});
+                       {"fuse_code_pose", row.options.fuse_code_pose},
+                       {"consensus", row.options.reprojection_consensus},
+                       {"all_references", row.options.references.all_references}});
+      Json& entry = extra.back();
+      entry.update(StatsJson(row.errors, row.codes));
+      entry["with_covariance"] = row.with_covariance;
+      entry["inside_95"] = row.inside_95;
+      entry["coverage"] = row.coverage();
+      entry["flips"] = row.flips;
+      entry["frames_with_alternative"] = row.frames_with_alternative;
+      entry["flip_rate"] = row.flip_rate();
+      entry["per_code"] = per_code;
     }
     out["beyond_paper"] = std::move(extra);
     Json all_findings = out["findings"];
