@@ -89,6 +89,20 @@ TEST_F(TrainCliTest, FewStepsLowerTheLossAndExportRunsInCvDnn) {
   EXPECT_NE(ReadText(log).find("resumed from"), std::string::npos);
   EXPECT_EQ(Losses(ReadText(log)).size(), 2u) << ReadText(log);
 
+  // --init into a deeper net keeps the shared tensors and starts only the new level fresh;
+  // another width shares nothing and is refused.
+  const fs::path deeper = root_ / "deeper";
+  const std::string init = "train --dataset " + ds.string() + " --arch unet --seed 4 --threads 2 --crop 128"
+                           " --batch 4 --log-every 1 --val-images 1 --steps 2 --init " + model.string() + ".ckpt --out ";
+  ASSERT_EQ(RunYardstickLogged(init + deeper.string() + " --width 4 --depth 3", log), 0) << ReadText(log);
+  const Json deeper_sidecar = ReadJsonFile(deeper.string() + ".json");
+  const Json& from = deeper_sidecar["initialised_from"];
+  EXPECT_EQ(from["depth"], 2);
+  EXPECT_GT(from["tensors_loaded"].get<int>(), 0);
+  EXPECT_LT(from["tensors_loaded"].get<int>(), from["tensors_total"].get<int>());
+  EXPECT_EQ(deeper_sidecar["depth"], 3);
+  EXPECT_EQ(RunYardstick(init + (root_ / "wider").string() + " --width 6 --depth 2"), 2);
+
   // Bad input exits 2: a dataset without train/, an unknown architecture.
   EXPECT_EQ(RunYardstick("train --dataset " + (root_ / "none").string() + " --out " + model.string()), 2);
   EXPECT_EQ(RunYardstick("train --dataset " + ds.string() + " --arch resnet --out " + model.string()), 2);

@@ -170,13 +170,22 @@ def run(argv):
         if not os.path.exists(args.init):
             raise data.InputError(f"--init {args.init}: does not exist")
         init = torch.load(args.init)
-        for key in ("arch", "width", "depth"):
+        for key in ("arch", "width"):
             if init[key] != state[key]:
                 raise data.InputError(f"--init: {args.init} has {key} {init[key]}, the flags say {state[key]}")
-        net.load_state_dict(init["model"])
+        # A deeper net keeps every tensor of the shallower one whose name and shape it shares
+        # (the encoder, the shallower decoder levels, the head); only the new levels start fresh.
+        own = net.state_dict()
+        shared = {k: v for k, v in init["model"].items() if k in own and own[k].shape == v.shape}
+        if init["depth"] == state["depth"] and len(shared) != len(own):
+            raise data.InputError(f"--init: {args.init} does not match a {args.arch} of width {args.width}, depth {args.depth}")
+        own.update(shared)
+        net.load_state_dict(own)
         state["init"] = {"checkpoint": os.path.abspath(args.init), "command": init.get("command_first", init["command"]),
-                         "steps": init["step"], "history": init["history"]}
-        log(f"initialised from {args.init} (step {init['step']})")
+                         "steps": init["step"], "history": init["history"], "depth": init["depth"],
+                         "tensors_loaded": len(shared), "tensors_total": len(own)}
+        log(f"initialised from {args.init} (step {init['step']}, depth {init['depth']}): "
+            f"{len(shared)} of {len(own)} tensors loaded")
     if args.resume:
         if not os.path.exists(ckpt_path):
             raise data.InputError(f"--resume: {ckpt_path} does not exist")
