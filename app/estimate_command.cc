@@ -123,7 +123,7 @@ void RegisterEstimateCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("--from-detections", flags->from_detections, "Run the back half alone on a saved detections file");
   cmd->add_option("--out", flags->out, "estimate.json to write")->required();
   cmd->add_option("--detections-out", flags->detections_out, "Also save the detections (JSON lines)");
-  cmd->add_option("--segmenter", flags->segmenter, "classical | oracle (run folders only) | model:FILE (models/qr_unet_w8d4.json ships) | onnx:FILE")->default_str("classical");
+  cmd->add_option("--segmenter", flags->segmenter, "classical | oracle (run folders only) | model:FILE (models/qr_unet_w8d5.json ships) | onnx:FILE")->default_str("classical");
   CLI::Option* keypoints =
       cmd->add_option("--keypoints", flags->keypoints, "PnP keypoints of the ground code: quad | datazone | patterns")
           ->default_str("datazone");

@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 namespace yardstick {
 namespace {
 
-const fs::path kShippedModel = fs::path(YARDSTICK_SOURCE_DIR) / "models" / "qr_unet_w8d4.json";
+const fs::path kShippedModel = fs::path(YARDSTICK_SOURCE_DIR) / "models" / "qr_unet_w8d5.json";
 
 class OnnxSegmenterTest : public ::testing::Test {
  protected:

@@ -183,7 +183,8 @@ def run(argv):
         net.load_state_dict(own)
         state["init"] = {"checkpoint": os.path.abspath(args.init), "command": init.get("command_first", init["command"]),
                          "steps": init["step"], "history": init["history"], "depth": init["depth"],
-                         "tensors_loaded": len(shared), "tensors_total": len(own)}
+                         "tensors_loaded": len(shared), "tensors_total": len(own),
+                         "initialised_from": init.get("init")}  # the whole chain of fine-tunes
         log(f"initialised from {args.init} (step {init['step']}, depth {init['depth']}): "
             f"{len(shared)} of {len(own)} tensors loaded")
     if args.resume:
