@@ -29,6 +29,7 @@ target_link_libraries(yardstick_estimator
 add_library(yardstick_detector
   classical_segmenter.cc
   code_reader.cc
+  dihedral_views.cc
   finder_patterns.cc
   frame_sources.cc
   front_half.cc

@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "core/json_io.h"
+#include "estimator/dihedral_views.h"
 
 namespace fs = std::filesystem;
 
@@ -23,6 +24,9 @@ void OnnxSegmenterOptions::Check() const {
   if (max_side < 0) throw InputError(name + ": max_side " + std::to_string(max_side) + ": must be >= 0");
   if (min_component_px < 0) {
     throw InputError(name + ": min_component_px " + std::to_string(min_component_px) + ": must be >= 0");
+  }
+  if (test_time_views < 1 || test_time_views > kDihedralViews) {
+    throw InputError(name + ": test_time_views " + std::to_string(test_time_views) + ": expected 1 to " + std::to_string(kDihedralViews));
   }
 }
 
@@ -129,6 +133,23 @@ class OnnxSegmenter final : public Segmenter {
     } else {
       converted = input;
     }
+    const cv::Mat probability = AverageOverDihedralViews(
+        converted, options_.test_time_views, [&](const cv::Mat& view) { return Probability(net, view); });
+    cv::Mat full;
+    if (reduced) {
+      cv::resize(probability, full, bgr.size(), 0, 0, cv::INTER_LINEAR);
+    } else {
+      full = probability;
+    }
+    cv::Mat mask;
+    cv::compare(full, options_.threshold, mask, cv::CMP_GT);
+    if (options_.min_component_px > 0) DropSmallComponents(mask);
+    return mask;
+  }
+
+  // The net's foreground probability for one preprocessed image, at that image's size. The map
+  // shares the net's output buffer: copy it before the next forward pass.
+  cv::Mat Probability(cv::dnn::Net& net, const cv::Mat& converted) const {
     const int m = options_.multiple;
     const int pad_bottom = (m - converted.rows % m) % m;
     const int pad_right = (m - converted.cols % m) % m;
@@ -151,17 +172,7 @@ class OnnxSegmenter final : public Segmenter {
     // The last channel: the only one of a sigmoid head, the foreground of a 2-class softmax.
     const int c = out.size[1] - 1;
     const cv::Mat prob(padded.rows, padded.cols, CV_32F, out.ptr<float>(0, c));
-    cv::Mat prob_roi = prob(cv::Rect(0, 0, converted.cols, converted.rows));
-    cv::Mat full;
-    if (reduced) {
-      cv::resize(prob_roi, full, bgr.size(), 0, 0, cv::INTER_LINEAR);
-    } else {
-      full = prob_roi;
-    }
-    cv::Mat mask;
-    cv::compare(full, options_.threshold, mask, cv::CMP_GT);
-    if (options_.min_component_px > 0) DropSmallComponents(mask);
-    return mask;
+    return prob(cv::Rect(0, 0, converted.cols, converted.rows));
   }
 
   void DropSmallComponents(cv::Mat& mask) const {
@@ -216,6 +227,7 @@ OnnxSegmenterOptions ReadModelSidecar(const fs::path& json_path) {
   options.threshold = Number(sidecar, "threshold", json_path);
   options.max_side = Integer(sidecar, "max_side", json_path);
   if (sidecar.contains("min_component_px")) options.min_component_px = Integer(sidecar, "min_component_px", json_path);
+  if (sidecar.contains("test_time_views")) options.test_time_views = Integer(sidecar, "test_time_views", json_path);
   options.name = "model:" + json_path.string();
   try {
     options.Check();

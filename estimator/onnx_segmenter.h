@@ -24,6 +24,10 @@ struct OnnxSegmenterOptions {
   // Connected components of the mask smaller than this (full-resolution pixels) are dropped:
   // speckle on textured floors, far below a readable code (60 px side = 3,600 px). 0 = keep all.
   int min_component_px = 0;
+  // Test-time augmentation: the mean probability over this many views of the (reduced) frame,
+  // the symmetries of the square in the order of estimator/dihedral_views.h; 1 = the frame as
+  // it is. Costs one forward pass per view.
+  int test_time_views = 1;
   std::string name;  // what name() returns: the --segmenter spec
   void Check() const;
 };

@@ -16,7 +16,7 @@ yardstick_add_test(estimator_test
 target_include_directories(estimator_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 yardstick_add_test(detector_test
-  SOURCES detector_test.cc
+  SOURCES detector_test.cc dihedral_views_test.cc
   LIBS yardstick::detector yardstick::core opencv_core opencv_imgproc)
 
 yardstick_add_test(pattern_points_test

@@ -108,6 +108,27 @@ TEST_F(OnnxSegmenterTest, SmallComponentsAreDropped) {
   EXPECT_EQ(cv::countNonZero(MakeOnnxSegmenter(options)->Segment(frame)), 0);
 }
 
+TEST_F(OnnxSegmenterTest, TestTimeViewsOnANonSquareFrame) {
+  OnnxSegmenterOptions options = ReadModelSidecar(kShippedModel);
+  Frame frame;
+  const cv::Mat image = cv::imread((test_split() / "images" / "000003.png").string(), cv::IMREAD_COLOR);
+  const cv::Mat truth = cv::imread((test_split() / "masks" / "000003.png").string(), cv::IMREAD_GRAYSCALE);
+  // Not square and not a multiple of the net's 32: the transposed views pad differently.
+  const cv::Rect roi(0, 0, image.cols - 17, image.rows - 90);
+  frame.image = image(roi).clone();
+  options.test_time_views = 1;
+  const cv::Mat one = MakeOnnxSegmenter(options)->Segment(frame);
+  options.test_time_views = 4;
+  const cv::Mat four = MakeOnnxSegmenter(options)->Segment(frame);
+  ASSERT_EQ(four.size(), frame.image.size());
+  ASSERT_GT(cv::countNonZero(truth(roi)), 0);
+  // The views are mapped back where they belong: the averaged mask still fits the codes and
+  // is the plain mask give or take the pixels where the views disagree.
+  EXPECT_GE(CompareMasks(four, truth(roi)).iou, 0.85);
+  EXPECT_GE(CompareMasks(four, one).iou, 0.85);
+  EXPECT_GT(cv::countNonZero(four != one), 0) << "four views changed nothing: were they run?";
+}
+
 TEST_F(OnnxSegmenterTest, ConcurrentCallersGetTheSameMasks) {
   const auto segmenter = MakeSegmenter("model:" + kShippedModel.string(), {});
   std::vector<Frame> frames(4);
@@ -156,6 +177,12 @@ TEST_F(OnnxSegmenterTest, BadSpecsAreInputErrorsNamingTheFile) {
   j["min_component_px"] = "many";
   write(j);
   ExpectInputErrorNaming([&] { MakeSegmenter("model:" + bad.string(), {}); }, "min_component_px");
+  for (const Json& views : {Json(0), Json(9), Json("four")}) {
+    j = sidecar;
+    j["test_time_views"] = views;
+    write(j);
+    ExpectInputErrorNaming([&] { MakeSegmenter("model:" + bad.string(), {}); }, "test_time_views");
+  }
   j = sidecar;
   j["onnx"] = (root_ / "gone.onnx").string();
   write(j);

@@ -14,6 +14,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/json_io.h"
+#include "estimator/onnx_segmenter.h"
 #include "estimator/segmenter.h"
 #include "tests/cli_runner.h"
 
@@ -83,6 +84,17 @@ TEST_F(TrainCliTest, FewStepsLowerTheLossAndExportRunsInCvDnn) {
   const cv::Mat mask = segmenter->Segment(frame);
   EXPECT_EQ(mask.size(), frame.image.size());
   EXPECT_EQ(mask.type(), CV_8UC1);
+  EXPECT_EQ(sidecar["test_time_views"], 1);
+
+  // --export-only rewrites the inference settings of the sidecar, leaving the weights alone;
+  // the C++ segmenter reads them back.
+  ASSERT_EQ(RunYardstick("train --export-only --out " + model.string() + " --test-time-views 4 --min-component-px 10"), 0);
+  const Json exported = ReadJsonFile(model.string() + ".json");
+  EXPECT_EQ(exported["test_time_views"], 4);
+  EXPECT_EQ(exported["min_component_px"], 10);
+  EXPECT_EQ(exported["onnx_sha256"], sidecar["onnx_sha256"]);
+  EXPECT_EQ(ReadModelSidecar(model.string() + ".json").test_time_views, 4);
+  EXPECT_EQ(RunYardstick("train --export-only --out " + model.string() + " --test-time-views 9"), 2);
 
   // --resume continues at the checkpoint's step.
   ASSERT_EQ(RunYardstickLogged(common + " --steps 32 --resume", log), 0) << ReadText(log);

@@ -48,6 +48,7 @@ def export(net, out, state):
         "threshold": state["threshold"],
         "max_side": state["max_side"],
         "min_component_px": state.get("min_component_px", 0),
+        "test_time_views": state.get("test_time_views", 1),
         "command": state.get("command_first", state["command"]),
         "resumed_with": state["command"] if "command_first" in state else None,
         "seed": state["seed"],

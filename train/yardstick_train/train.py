@@ -42,6 +42,9 @@ def parse_args(argv):
     p.add_argument("--threshold", type=float, default=None, help="written to the sidecar (default 0.5)")
     p.add_argument("--min-component-px", type=int, default=None,
                    help="written to the sidecar: inference drops mask components smaller than this (default 0)")
+    p.add_argument("--test-time-views", type=int, default=None,
+                   help="written to the sidecar: inference averages the net over this many mirrored/turned views "
+                        "of each frame, 1 to 8 (default 1; the per-epoch validation always uses 1)")
     p.add_argument("--log-every", type=int, default=25, help="steps between loss lines")
     p.add_argument("--checkpoint-every", type=int, default=100, help="steps between checkpoints")
     p.add_argument("--init", default="", help="start from the weights of this checkpoint (a fine-tune; a new schedule)")
@@ -64,6 +67,8 @@ def parse_args(argv):
         raise data.InputError(f"--min-component-px {args.min_component_px}: must be >= 0")
     if args.threshold is not None and not 0.0 < args.threshold < 1.0:
         raise data.InputError(f"--threshold {args.threshold}: expected (0, 1)")
+    if args.test_time_views is not None and not 1 <= args.test_time_views <= 8:
+        raise data.InputError(f"--test-time-views {args.test_time_views}: expected 1 to 8")
     if args.crop % (2 ** args.depth):
         raise data.InputError(f"--crop {args.crop}: must be a multiple of 2**depth = {2 ** args.depth}")
     return args
@@ -129,6 +134,8 @@ def run(argv):
             state["threshold"] = args.threshold
         if args.min_component_px is not None:
             state["min_component_px"] = args.min_component_px
+        if args.test_time_views is not None:
+            state["test_time_views"] = args.test_time_views
         net = models.build(state["arch"], state["width"], state["depth"])
         net.load_state_dict(state["model"])
         export.export(net, args.out, state)
@@ -163,6 +170,7 @@ def run(argv):
         "max_side": 720 if args.max_side is None else args.max_side,
         "threshold": 0.5 if args.threshold is None else args.threshold,
         "min_component_px": args.min_component_px or 0,
+        "test_time_views": args.test_time_views or 1,
         "dataset": {"path": os.path.abspath(args.dataset), "train_images": len(train_images),
                     "val_images_scored": len(val_images), "manifest": data.read_manifest(args.dataset)},
     }
