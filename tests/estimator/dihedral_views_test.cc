@@ -38,7 +38,7 @@ TEST(DihedralViewsTest, TheEightViewsAreTheEightSymmetries) {
   std::set<std::vector<float>> seen;
   for (int v = 0; v < kDihedralViews; ++v) {
     const cv::Mat viewed = ToDihedralView(m, v).clone();
-    seen.insert(std::vector<float>(viewed.begin<float>(), viewed.end<float>()) );
+    seen.insert(std::vector<float>(viewed.begin<float>(), viewed.end<float>()));
   }
   EXPECT_EQ(seen.size(), 8u);
   cv::Mat expected;
