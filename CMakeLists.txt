@@ -48,6 +48,7 @@ configure_file(core/version.h.in ${CMAKE_BINARY_DIR}/generated/yardstick/version
 
 add_subdirectory(core)
 add_subdirectory(generator)
+add_subdirectory(detector)
 add_subdirectory(estimator)
 add_subdirectory(eval)
 if(YARDSTICK_BUILD_RENDERER)
@@ -55,6 +56,10 @@ if(YARDSTICK_BUILD_RENDERER)
 endif()
 add_subdirectory(app)
 
+# Synthetic inputs shared by the tests and the benchmarks.
+if(YARDSTICK_BUILD_TESTS OR YARDSTICK_BUILD_BENCH)
+  add_subdirectory(tests/support)
+endif()
 if(YARDSTICK_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

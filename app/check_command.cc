@@ -47,7 +47,8 @@ void RegisterCheckCommand(CLI::App& app, CommandAction& action) {
       "check", "Nightly regression: compare an ablation report's figures with a stored baseline; exit 1 on regression");
   cmd->add_option("--report", flags->report, "Report folder from `eval ablation`")->required();
   cmd->add_option("--baseline", flags->baseline, "Baseline JSON (figures with values and tolerances)")->required();
-  cmd->add_flag("--update-baseline", flags->update, "Rewrite the baseline from this report (on purpose), keeping tolerances");
+  cmd->add_flag("--update-baseline", flags->update,
+                "Rewrite the baseline from this report (on purpose), keeping tolerances");
   cmd->callback([flags, &action] { action = [flags] { return RunCheck(*flags); }; });
 }
 

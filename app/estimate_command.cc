@@ -10,12 +10,12 @@
 #include "core/error.h"
 #include "core/frame_source.h"
 #include "core/json_io.h"
+#include "detector/frame_sources.h"
+#include "detector/front_half.h"
+#include "detector/segmenter.h"
 #include "estimator/detections_io.h"
 #include "estimator/estimate_io.h"
-#include "estimator/frame_sources.h"
-#include "estimator/front_half.h"
 #include "estimator/position_estimator.h"
-#include "estimator/segmenter.h"
 
 namespace fs = std::filesystem;
 
@@ -40,7 +40,8 @@ struct EstimateFlags {
 };
 
 int RunEstimate(EstimateFlags& flags) {
-  const int sources = !flags.run.empty() + !flags.video.empty() + !flags.images.empty() + !flags.from_detections.empty();
+  const int sources =
+      !flags.run.empty() + !flags.video.empty() + !flags.images.empty() + !flags.from_detections.empty();
   if (sources != 1) throw InputError("give exactly one of --run, --video, --images, --from-detections");
   if ((!flags.video.empty() || !flags.images.empty()) && flags.camera.empty()) {
     throw InputError("--video and --images need --camera camera.yaml");
@@ -91,7 +92,8 @@ int RunEstimate(EstimateFlags& flags) {
     const auto start = std::chrono::steady_clock::now();
     frames = RunFrontHalf(*source, *segmenter, front);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    front_timings = {{"front_half_ms", seconds * 1000.0}, {"front_half_frames_per_second", frames.size() / std::max(seconds, 1e-9)}};
+    front_timings = {{"front_half_ms", seconds * 1000.0},
+                     {"front_half_frames_per_second", frames.size() / std::max(seconds, 1e-9)}};
     if (!flags.detections_out.empty()) WriteDetectionsFile(flags.detections_out, header, frames);
   }
   const EstimateResult result = EstimatePositions(header, frames, options);
@@ -123,25 +125,32 @@ void RegisterEstimateCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("--from-detections", flags->from_detections, "Run the back half alone on a saved detections file");
   cmd->add_option("--out", flags->out, "estimate.json to write")->required();
   cmd->add_option("--detections-out", flags->detections_out, "Also save the detections (JSON lines)");
-  cmd->add_option("--segmenter", flags->segmenter, "classical | oracle (run folders only) | model:FILE (models/qr_unet_w8d5.json ships) | onnx:FILE")->default_str("classical");
+  cmd->add_option("--segmenter", flags->segmenter,
+                  "classical | oracle (run folders only) | model:FILE (models/qr_unet_w8d5.json ships) | onnx:FILE")
+      ->default_str("classical");
   CLI::Option* keypoints =
       cmd->add_option("--keypoints", flags->keypoints, "PnP keypoints of the ground code: quad | datazone | patterns")
           ->default_str("datazone");
-  cmd->add_option("--pnp", flags->pnp, "epnp (the paper's) | ippe | ippe_square | sqpnp | iterative")->default_str("ippe");
+  cmd->add_option("--pnp", flags->pnp, "epnp (the paper's) | ippe | ippe_square | sqpnp | iterative")
+      ->default_str("ippe");
   cmd->add_flag("--no-dbscan", flags->no_dbscan, "Keep every frame (no DBSCAN over drone positions)");
-  cmd->add_flag("--no-correction", flags->no_correction, "Plain mean of pair midpoints instead of the sin-weighted one");
+  cmd->add_flag("--no-correction", flags->no_correction,
+                "Plain mean of pair midpoints instead of the sin-weighted one");
   cmd->add_option("--dbscan-eps", flags->options.dbscan_eps, "DBSCAN radius, metres")->default_val(0.2);
-  cmd->add_option("--dbscan-min-pts", flags->options.dbscan_min_pts, "DBSCAN minPts (counts the point itself)")->default_val(3);
+  cmd->add_option("--dbscan-min-pts", flags->options.dbscan_min_pts, "DBSCAN minPts (counts the point itself)")
+      ->default_val(3);
   cmd->add_option("--method", flags->method,
                   "paper (the defaults) | best (patterns, disambiguation, Ceres pose refinement, reprojection "
-                  "position with covariance, the code's own pose, consensus, every reference code: docs/best-estimator.md); single "
+                  "position with covariance, the code's own pose, consensus, every reference code: "
+                  "docs/best-estimator.md); single "
                   "flags below add to it")
       ->default_str("paper");
   cmd->add_option("--position", flags->position,
                   "pairwise (the paper's pair midpoints) | rays (O(n) least squares, covariance) | reprojection "
                   "(Ceres, pose covariance propagated)");
   cmd->add_flag("--disambiguate", flags->disambiguate, "Choose between IPPE's two poses by continuity over the flight");
-  cmd->add_flag("--refine-pose", flags->refine_pose, "Refine each ground-code pose with Ceres (raw pixels, Huber loss)");
+  cmd->add_flag("--refine-pose", flags->refine_pose,
+                "Refine each ground-code pose with Ceres (raw pixels, Huber loss)");
   cmd->add_flag("--fuse-code-pose", flags->fuse_code_pose,
                 "Add each inventory code's own PnP distance (its side known) to --position reprojection");
   cmd->add_flag("--consensus", flags->consensus,
@@ -150,9 +159,11 @@ void RegisterEstimateCommand(CLI::App& app, CommandAction& action) {
                 "Solve each frame's pose from every decoded ground code at once, not only the largest");
   cmd->add_option("--site-map", flags->site_map,
                   "JSON of reference codes' full world poses by id (codes on walls or racks; docs/best-estimator.md)");
-  cmd->add_option("--inventory-side", flags->inventory_side_m, "Symbol side of the inventory codes, metres (for --fuse-code-pose)")
+  cmd->add_option("--inventory-side", flags->inventory_side_m,
+                  "Symbol side of the inventory codes, metres (for --fuse-code-pose)")
       ->capture_default_str();
-  cmd->add_option("--jobs", flags->jobs, "Worker threads, 0 = all cores (output does not depend on it)")->default_val(0);
+  cmd->add_option("--jobs", flags->jobs, "Worker threads, 0 = all cores (output does not depend on it)")
+      ->default_val(0);
   cmd->add_flag("--quiet", flags->quiet, "No progress line");
   cmd->callback([flags, keypoints, &action] {
     flags->keypoints_given = keypoints->count() > 0;

@@ -5,15 +5,15 @@
 #include <sstream>
 
 #include "app/command.h"
+#include "core/atomic_write.h"
 #include "core/error.h"
 #include "core/json_io.h"
-#include "core/atomic_write.h"
 #include "core/pose.h"
+#include "detector/frame_sources.h"
+#include "detector/front_half.h"
+#include "detector/segmenter.h"
 #include "estimator/detections_io.h"
 #include "estimator/estimate_io.h"
-#include "estimator/frame_sources.h"
-#include "estimator/front_half.h"
-#include "estimator/segmenter.h"
 #include "eval/ablation.h"
 #include "eval/report_plots.h"
 #include "eval/run_truth.h"
@@ -54,9 +54,11 @@ int RunScore(const ScoreFlags& flags) {
     std::printf("%-8s %-32s %-18s %s\n", code.marker_id.c_str(), code.payload.c_str(), code.status.c_str(), error);
   }
   const ErrorStats& e = report.errors;
-  std::printf("located %d of %zu inventory codes: error mean %.4f m, SD %.4f m, median %.4f m, p90 %.4f m, max %.4f m\n",
-              e.count, report.codes.size(), e.mean, e.sd, e.median, e.p90, e.max);
-  if (report.unknown_payloads > 0) std::printf("%d estimated payloads match no marker of the run\n", report.unknown_payloads);
+  std::printf(
+      "located %d of %zu inventory codes: error mean %.4f m, SD %.4f m, median %.4f m, p90 %.4f m, max %.4f m\n",
+      e.count, report.codes.size(), e.mean, e.sd, e.median, e.p90, e.max);
+  if (report.unknown_payloads > 0)
+    std::printf("%d estimated payloads match no marker of the run\n", report.unknown_payloads);
   if (!flags.out.empty()) WriteJsonAtomic(flags.out, ScoreJson(report));
   return kExitOk;
 }
@@ -110,7 +112,8 @@ int RunAblationCommand(AblationFlags& flags) {
     front.jobs = flags.jobs;
     front.quiet = flags.quiet;
     runs[i].frames = RunFrontHalf(*sources[i], *segmenter, front);
-    WriteDetectionsFile(staged.staging() / ("detections_" + std::to_string(i) + ".jsonl"), runs[i].header, runs[i].frames);
+    WriteDetectionsFile(staged.staging() / ("detections_" + std::to_string(i) + ".jsonl"), runs[i].header,
+                        runs[i].frames);
   }
   const std::vector<AblationCell> cells = RunAblation(runs, flags.options);
   const std::vector<BeyondPaperRow> beyond = RunBeyondPaperAblation(runs, flags.options);  // docs/best-estimator.md
@@ -176,7 +179,8 @@ void RegisterEvalCommand(CLI::App& app, CommandAction& action) {
   CLI::App* eval = app.add_subcommand("eval", "Score estimates against ground truth");
   eval->require_subcommand(1);
   auto flags = std::make_shared<ScoreFlags>();
-  CLI::App* score = eval->add_subcommand("score", "Per-code position errors of an estimate against a run's markers.json");
+  CLI::App* score =
+      eval->add_subcommand("score", "Per-code position errors of an estimate against a run's markers.json");
   score->add_option("--run", flags->run, "The run folder the estimate was made from")->required();
   score->add_option("--estimate", flags->estimate, "estimate.json")->required();
   score->add_option("--out", flags->out, "Also write the scores as JSON");
@@ -184,30 +188,41 @@ void RegisterEvalCommand(CLI::App& app, CommandAction& action) {
 
   auto ablation_flags = std::make_shared<AblationFlags>();
   CLI::App* ablation = eval->add_subcommand(
-      "ablation", "The paper's Table 2: Base, Proposed, w/o DBSCAN, w/o Correction x quad, data zone, per PnP solver, "
-                  "from one detection pass per run, scored against ground truth");
-  ablation->add_option("--run", ablation_flags->runs, "Run folders (errors are pooled over all)")->required()->expected(1, -1);
-  ablation->add_option("--out", ablation_flags->out, "Report folder: ablation.md, ablation.csv, ablation.json, PNG plots")->required();
+      "ablation",
+      "The paper's Table 2: Base, Proposed, w/o DBSCAN, w/o Correction x quad, data zone, per PnP solver, "
+      "from one detection pass per run, scored against ground truth");
+  ablation->add_option("--run", ablation_flags->runs, "Run folders (errors are pooled over all)")
+      ->required()
+      ->expected(1, -1);
+  ablation
+      ->add_option("--out", ablation_flags->out, "Report folder: ablation.md, ablation.csv, ablation.json, PNG plots")
+      ->required();
   ablation->add_option("--pnp", ablation_flags->pnp, "Comma-separated PnP solvers")->default_str("epnp,ippe");
-  ablation->add_option("--segmenter", ablation_flags->segmenter, "classical | oracle | model:FILE | onnx:FILE")->default_str("classical");
+  ablation->add_option("--segmenter", ablation_flags->segmenter, "classical | oracle | model:FILE | onnx:FILE")
+      ->default_str("classical");
   ablation->add_option("--dbscan-eps", ablation_flags->options.dbscan_eps, "DBSCAN radius, metres")->default_val(0.2);
   ablation->add_option("--dbscan-min-pts", ablation_flags->options.dbscan_min_pts, "DBSCAN minPts")->default_val(3);
   ablation->add_option("--jobs", ablation_flags->jobs, "Worker threads, 0 = all cores")->default_val(0);
   ablation->add_flag("--overwrite", ablation_flags->overwrite, "Replace an existing report folder");
   ablation->add_flag("--quiet", ablation_flags->quiet, "No progress line");
-  ablation->callback([ablation_flags, &action] { action = [ablation_flags] { return RunAblationCommand(*ablation_flags); }; });
+  ablation->callback(
+      [ablation_flags, &action] { action = [ablation_flags] { return RunAblationCommand(*ablation_flags); }; });
 
   auto seg_flags = std::make_shared<SegmentationFlags>();
   CLI::App* segmentation = eval->add_subcommand(
-      "segmentation", "The paper's Table 1: mean IoU of the segmenter's masks and the decoding rate, on a generated "
-                      "dataset split or a rendered run folder");
-  segmentation->add_option("--dataset", seg_flags->dataset, "A generated split, DIR/test (images/, masks/, annotations.json)");
+      "segmentation",
+      "The paper's Table 1: mean IoU of the segmenter's masks and the decoding rate, on a generated "
+      "dataset split or a rendered run folder");
+  segmentation->add_option("--dataset", seg_flags->dataset,
+                           "A generated split, DIR/test (images/, masks/, annotations.json)");
   segmentation->add_option("--run", seg_flags->run, "A run folder (frames/, masks/, frames.jsonl, markers.json)");
-  segmentation->add_option("--segmenter", seg_flags->segmenter, "classical | oracle | model:FILE | onnx:FILE")->default_str("classical");
+  segmentation->add_option("--segmenter", seg_flags->segmenter, "classical | oracle | model:FILE | onnx:FILE")
+      ->default_str("classical");
   segmentation->add_option("--out", seg_flags->out, "Report folder: segmentation.md, segmentation.json")->required();
   segmentation->add_option("--stride", seg_flags->options.stride, "Every N-th image or frame")->default_val(1);
-  segmentation->add_option("--min-side", seg_flags->options.min_side_px,
-                           "Run folders: codes in the image with a side >= this many px count in the decoding rate")
+  segmentation
+      ->add_option("--min-side", seg_flags->options.min_side_px,
+                   "Run folders: codes in the image with a side >= this many px count in the decoding rate")
       ->default_val(60.0);
   segmentation->add_option("--jobs", seg_flags->options.jobs, "Worker threads, 0 = all cores")->default_val(0);
   segmentation->add_flag("--overwrite", seg_flags->overwrite, "Replace an existing report folder");

@@ -80,7 +80,8 @@ void RegisterGenerateCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("--out", flags->out, "Output folder (created; refused if it exists and is not empty)")->required();
   auto* count = cmd->add_option("--count", flags->count, "Total images, split 4:1:1 into train/val/test");
   flags->count_option = count;
-  auto* split = cmd->add_option("--split", flags->split, "Images per split as TRAIN,VAL,TEST")->default_str("4000,1000,1000");
+  auto* split =
+      cmd->add_option("--split", flags->split, "Images per split as TRAIN,VAL,TEST")->default_str("4000,1000,1000");
   count->excludes(split);
   cmd->add_option("--seed", flags->options.seed, "Seed for everything random")->default_val(0);
   cmd->add_option("--size", g.image_size, "Image side in pixels")->default_val(640);
@@ -91,14 +92,20 @@ void RegisterGenerateCommand(CLI::App& app, CommandAction& action) {
                   "Text file of payloads to encode, one per line (each must fit version 3-H). Default: random "
                   "payloads of the YS1 schema");
   cmd->add_option("--codes-per-image", flags->codes_per_image, "Codes per image, N or MIN-MAX")->default_str("2-5");
-  cmd->add_option("--min-side", g.min_side_px, "Smallest symbol side in pixels (quiet zone excluded)")->default_val(58.0);
-  cmd->add_option("--max-side-fraction", g.max_side_fraction, "Largest symbol side as a fraction of --size")->default_val(0.35);
+  cmd->add_option("--min-side", g.min_side_px, "Smallest symbol side in pixels (quiet zone excluded)")
+      ->default_val(58.0);
+  cmd->add_option("--max-side-fraction", g.max_side_fraction, "Largest symbol side as a fraction of --size")
+      ->default_val(0.35);
   cmd->add_option("--hard-negatives", g.hard_negative_rate, "Share of images with code-like clutter")->default_val(0.5);
-  cmd->add_option("--occlusion", g.occlusion_rate, "Share of codes partly occluded (occluder cut from the mask)")->default_val(0.0);
+  cmd->add_option("--occlusion", g.occlusion_rate, "Share of codes partly occluded (occluder cut from the mask)")
+      ->default_val(0.0);
   cmd->add_option("--dirt", g.dirt_rate, "Share of codes with dirt smudges (kept in the mask)")->default_val(0.0);
-  cmd->add_option("--photometric", g.photometric_strength, "Strength of photometric perturbations, 0 = none")->default_val(1.0);
-  cmd->add_option("--jobs", flags->options.jobs, "Worker threads, 0 = all cores (output does not depend on it)")->default_val(0);
-  cmd->add_flag("--overwrite", flags->options.overwrite, "Replace an existing --out folder once the new one is complete");
+  cmd->add_option("--photometric", g.photometric_strength, "Strength of photometric perturbations, 0 = none")
+      ->default_val(1.0);
+  cmd->add_option("--jobs", flags->options.jobs, "Worker threads, 0 = all cores (output does not depend on it)")
+      ->default_val(0);
+  cmd->add_flag("--overwrite", flags->options.overwrite,
+                "Replace an existing --out folder once the new one is complete");
   cmd->add_flag("--quiet", flags->options.quiet, "No progress line");
   cmd->callback([flags, &action] { action = [flags] { return RunGenerate(*flags); }; });
 }

@@ -3,8 +3,8 @@
 
 #include <cstdio>
 
-#include <opencv2/core/utils/logger.hpp>
 #include <exception>
+#include <opencv2/core/utils/logger.hpp>
 
 #include "app/command.h"
 #include "core/error.h"
@@ -15,9 +15,10 @@ int main(int argc, char** argv) {
   // Our messages name the file and field; OpenCV's own log lines (backend probing for a video
   // it cannot open, say) would only bury them.
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
-  CLI::App app{"yardstick: a test bench for drone-based 3D localisation of inventory through QR codes\n"
-               "(Yoon, Kim, Youn and Rhee, Appl. Sci. 2023, 13, 10830).",
-               "yardstick"};
+  CLI::App app{
+      "yardstick: a test bench for drone-based 3D localisation of inventory through QR codes\n"
+      "(Yoon, Kim, Youn and Rhee, Appl. Sci. 2023, 13, 10830).",
+      "yardstick"};
   app.set_version_flag("--version", std::string(kVersion));
   app.require_subcommand(1);
   CommandAction action;

@@ -48,8 +48,10 @@ int RunRender(const RenderFlags& flags) {
   if (flags.out.empty()) throw InputError("--out is required");
   if (flags.frames < 0) throw InputError("--frames = " + std::to_string(flags.frames) + ": must be at least 1");
   if (flags.jobs < 0) throw InputError("--jobs = " + std::to_string(flags.jobs) + ": must be 0 (all cores) or more");
-  if (flags.sensor != "on" && flags.sensor != "off") throw InputError("--sensor = '" + flags.sensor + "': expected on or off");
-  if (flags.format != "png" && flags.format != "jpg") throw InputError("--format = '" + flags.format + "': expected png or jpg");
+  if (flags.sensor != "on" && flags.sensor != "off")
+    throw InputError("--sensor = '" + flags.sensor + "': expected on or off");
+  if (flags.format != "png" && flags.format != "jpg")
+    throw InputError("--format = '" + flags.format + "': expected png or jpg");
   const fs::path scene_path = flags.scene.empty() ? DefaultScene() : fs::path(flags.scene);
   // Everything the user can get wrong is checked before any output exists.
   Scene scene = LoadSceneFile(scene_path, flags.seed_given ? std::optional<uint64_t>(flags.seed) : std::nullopt);
@@ -65,10 +67,15 @@ int RunRender(const RenderFlags& flags) {
   options.jobs = flags.jobs;
   options.strict = flags.strict;
   options.quiet = flags.quiet;
-  options.parameters = {{"scene", scene_path.string()}, {"seed", scene.seed},         {"layout_seed", scene.layout_seed},
-                        {"layout_seed_fixed", scene.layout_seed_fixed},             {"frames", flags.frames},
-                        {"sensor", flags.sensor},                                   {"depth", flags.depth},
-                        {"video", !flags.no_video},                                 {"format", flags.format},
+  options.parameters = {{"scene", scene_path.string()},
+                        {"seed", scene.seed},
+                        {"layout_seed", scene.layout_seed},
+                        {"layout_seed_fixed", scene.layout_seed_fixed},
+                        {"frames", flags.frames},
+                        {"sensor", flags.sensor},
+                        {"depth", flags.depth},
+                        {"video", !flags.no_video},
+                        {"format", flags.format},
                         {"strict", flags.strict}};
   CheckOutputDirectory(options.folder.out, options.folder.overwrite, "--out");
 
@@ -81,9 +88,10 @@ int RunRender(const RenderFlags& flags) {
 #endif
   const RenderRunSummary summary = RenderRun(scene, factory, options);
   for (const std::string& warning : summary.warnings) std::fprintf(stderr, "yardstick: warning: %s\n", warning.c_str());
-  std::printf("rendered %d frames of '%s' (%zu markers, %d frames with a ground code) to %s in %.1f s (%.1f frames/s)\n",
-              summary.frames, scene.name.c_str(), scene.markers.size(), summary.frames_with_ground_code, flags.out.c_str(),
-              summary.seconds, summary.frames / std::max(1e-9, summary.seconds));
+  std::printf(
+      "rendered %d frames of '%s' (%zu markers, %d frames with a ground code) to %s in %.1f s (%.1f frames/s)\n",
+      summary.frames, scene.name.c_str(), scene.markers.size(), summary.frames_with_ground_code, flags.out.c_str(),
+      summary.seconds, summary.frames / std::max(1e-9, summary.seconds));
   return kExitOk;
 }
 
@@ -98,10 +106,13 @@ void RegisterRenderCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("--scene", flags->scene, "Scene file (YAML, docs/scene-format.md); default scenes/paper_yard.yaml");
   cmd->add_option("--out", flags->out, "Run folder (created; refused if it exists and is not empty)")->required();
   cmd->add_option("--frames", flags->frames, "Keep the first N frames of the flight (0 = all)")->default_val(0);
-  auto* seed = cmd->add_option("--seed", flags->seed, "Seed for everything random (layout too, unless the scene fixes layout_seed)");
-  cmd->add_option("--jobs", flags->jobs, "Worker threads, each with its own backend; 0 = all cores (output does not depend on it)")
+  auto* seed = cmd->add_option("--seed", flags->seed,
+                               "Seed for everything random (layout too, unless the scene fixes layout_seed)");
+  cmd->add_option("--jobs", flags->jobs,
+                  "Worker threads, each with its own backend; 0 = all cores (output does not depend on it)")
       ->default_val(1);
-  cmd->add_option("--sensor", flags->sensor, "on, or off for the ideal image (lens distortion is kept)")->default_str("on");
+  cmd->add_option("--sensor", flags->sensor, "on, or off for the ideal image (lens distortion is kept)")
+      ->default_str("on");
   cmd->add_flag("--depth", flags->depth, "Also write depth/NNNNNN.exr (float32 metres along the optical axis)");
   cmd->add_flag("--no-video", flags->no_video, "Skip video.mp4");
   cmd->add_option("--format", flags->format, "Frame files: png (lossless) or jpg")->default_str("png");

@@ -15,11 +15,11 @@
 #include "core/error.h"
 #include "core/json_io.h"
 #include "core/progress.h"
-#include "estimator/front_half.h"
+#include "detector/front_half.h"
+#include "detector/segmenter.h"
 #include "estimator/position_estimator.h"
-#include "estimator/segmenter.h"
-#include "eval/score.h"
 #include "eval/report_plots.h"
+#include "eval/score.h"
 #include "eval/sweep_config.h"
 #include "eval/sweep_results.h"
 #include "renderer/frame_renderer.h"
@@ -54,7 +54,8 @@ std::vector<TruthMarker> SceneTruth(const Scene& scene) {
 std::vector<Json> RunTrial(const SweepConfig& config, const TrialSpec& trial, int jobs) {
   const Scene scene = ParseSceneYaml(TrialSceneYaml(config, trial), config.scene, trial.seed);
   RenderedFrameSource source(scene, [](const Scene& s) { return MakeOsmesaRenderer(s); });
-  if (config.segmenter != "classical") throw InputError("sweep: estimator.segmenter must be classical (frames are rendered in memory)");
+  if (config.segmenter != "classical")
+    throw InputError("sweep: estimator.segmenter must be classical (frames are rendered in memory)");
   const std::unique_ptr<Segmenter> segmenter = MakeSegmenter(config.segmenter, {});
   FrontHalfOptions front;
   front.jobs = jobs;
@@ -139,10 +140,11 @@ int RunSweep(const SweepFlags& flags) {
   progress.Finish();
   const double minutes = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / 60.0;
   // One file per shard, written whole: re-running a shard replaces it.
-  const fs::path shard_file = fs::path(flags.out) / "shards" / ("shard-" + std::to_string(k) + "-of-" + std::to_string(n) + ".jsonl");
+  const fs::path shard_file =
+      fs::path(flags.out) / "shards" / ("shard-" + std::to_string(k) + "-of-" + std::to_string(n) + ".jsonl");
   WriteFileAtomic(shard_file, lines);
-  std::printf("sweep '%s' shard %d/%d: %zu of %d trials in %.2f min (%.1f trials/min) -> %s\n", config.name.c_str(), k, n,
-              mine.size(), config.trials(), minutes, mine.size() / std::max(minutes, 1e-9), shard_file.c_str());
+  std::printf("sweep '%s' shard %d/%d: %zu of %d trials in %.2f min (%.1f trials/min) -> %s\n", config.name.c_str(), k,
+              n, mine.size(), config.trials(), minutes, mine.size() / std::max(minutes, 1e-9), shard_file.c_str());
   return kExitOk;
 }
 
@@ -177,16 +179,19 @@ int RunMerge(const SweepFlags& flags) {
                     std::string_view(reinterpret_cast<const char*>(plot.png.data()), plot.png.size()));
     plot_names += ", " + plot.file_name;
   }
-  std::printf("%-6s %-40s %-6s %-9s %-6s %7s %10s %10s %22s %10s\n", "cell", "params", "method", "keypoints", "pnp", "trials",
-              "located", "mean (m)", "95% CI (m)", "in 95% ell");
+  std::printf("%-6s %-40s %-6s %-9s %-6s %7s %10s %10s %22s %10s\n", "cell", "params", "method", "keypoints", "pnp",
+              "trials", "located", "mean (m)", "95% CI (m)", "in 95% ell");
   for (const Json& cell : merged.summary["cells"]) {
     const bool has_coverage = cell.contains("coverage_95") && cell["coverage_95"].is_number();
-    const std::string coverage = has_coverage ? std::to_string(static_cast<int>(std::lround(100.0 * cell["coverage_95"].get<double>()))) + "%" : "-";
+    const std::string coverage =
+        has_coverage ? std::to_string(static_cast<int>(std::lround(100.0 * cell["coverage_95"].get<double>()))) + "%"
+                     : "-";
     std::printf("%-6d %-40s %-6s %-9s %-6s %7d %9.1f%% %10.4f   [%.4f, %.4f] %10s\n", cell["cell"].get<int>(),
                 cell["params"].dump().c_str(), cell.value("method", std::string("paper")).c_str(),
-                cell["keypoints"].get<std::string>().c_str(), cell["pnp"].get<std::string>().c_str(), cell["trials"].get<int>(),
-                100.0 * cell["located_fraction"].get<double>(), cell["mean_of_mean_error_m"].get<double>(),
-                cell["ci95_m"][0].get<double>(), cell["ci95_m"][1].get<double>(), coverage.c_str());
+                cell["keypoints"].get<std::string>().c_str(), cell["pnp"].get<std::string>().c_str(),
+                cell["trials"].get<int>(), 100.0 * cell["located_fraction"].get<double>(),
+                cell["mean_of_mean_error_m"].get<double>(), cell["ci95_m"][0].get<double>(),
+                cell["ci95_m"][1].get<double>(), coverage.c_str());
   }
   std::printf("merged %zu rows -> %s/results.jsonl, summary.json%s\n", merged.rows.size(), flags.merge_dir.c_str(),
               plot_names.c_str());
@@ -201,17 +206,20 @@ void RegisterSweepCommand(CLI::App& app, CommandAction& action) {
       "sweep", "Monte Carlo sweep over scene parameters (docs/sweeps.md); `sweep merge DIR` combines the shards");
   cmd->add_option("--config", flags->config, "Sweep file (sweeps/NAME.yaml)");
   cmd->add_option("--out", flags->out, "Sweep folder; each shard writes shards/shard-K-of-N.jsonl");
-  cmd->add_option("--shard", flags->shard, "Run slice K of N (trials with index % N == K-1), e.g. for a Slurm array")->default_str("1/1");
+  cmd->add_option("--shard", flags->shard, "Run slice K of N (trials with index % N == K-1), e.g. for a Slurm array")
+      ->default_str("1/1");
   cmd->add_option("--jobs", flags->jobs, "Worker threads for detection, 0 = all cores")->default_val(0);
   cmd->add_flag("--quiet", flags->quiet, "No progress line");
-  CLI::App* merge = cmd->add_subcommand("merge", "Combine the shards of a sweep folder: results.jsonl, summary.json, plot_<parameter>.png");
+  CLI::App* merge = cmd->add_subcommand(
+      "merge", "Combine the shards of a sweep folder: results.jsonl, summary.json, plot_<parameter>.png");
   merge->add_option("dir", flags->merge_dir, "Sweep folder")->required();
   cmd->callback([flags, cmd, merge, &action] {
     if (merge->parsed()) {
       action = [flags] { return RunMerge(*flags); };
       return;
     }
-    if (flags->config.empty() || flags->out.empty()) throw CLI::ValidationError("sweep", "--config and --out are required");
+    if (flags->config.empty() || flags->out.empty())
+      throw CLI::ValidationError("sweep", "--config and --out are required");
     action = [flags] { return RunSweep(*flags); };
   });
 }

@@ -1,9 +1,9 @@
 // `yardstick train`: trains the learned segmenter. The training itself is Python (PyTorch,
 // train/train.py, run with the interpreter found at configure time); this command checks the
 // flags, then runs it and passes its exit code on. Why Python: docs/segmentation.md.
-#include <CLI/CLI.hpp>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <CLI/CLI.hpp>
 
 #include <cstdio>
 #include <filesystem>
@@ -78,9 +78,10 @@ int RunTrain(const TrainFlags& flags) {
   }
   if (!fs::is_regular_file(script, ec)) throw InputError("the training script '" + script + "' is missing");
   // find_spec looks the packages up without importing them (importing torch takes seconds).
-  if (Spawn({python, "-c",
-             "import importlib.util as u, sys; sys.exit(any(u.find_spec(m) is None for m in ('torch', 'numpy', 'PIL')))"},
-            /*quiet=*/true) != 0) {
+  if (Spawn(
+          {python, "-c",
+           "import importlib.util as u, sys; sys.exit(any(u.find_spec(m) is None for m in ('torch', 'numpy', 'PIL')))"},
+          /*quiet=*/true) != 0) {
     throw InputError("yardstick train needs '" + python +
                      "' with torch, numpy and PIL (Debian: apt-get install python3-torch python3-numpy python3-pil)");
   }
@@ -113,7 +114,8 @@ void RegisterTrainCommand(CLI::App& app, CommandAction& action) {
   cmd->allow_extras();
   cmd->add_option("--dataset", flags->dataset, "Output folder of yardstick generate (its train/ and val/ splits)");
   cmd->add_option("--arch", flags->arch, "Network")->check(CLI::IsMember({"unet", "unetpp"}))->capture_default_str();
-  cmd->add_option("--out", flags->out, "MODEL: writes MODEL.onnx, MODEL.json and the checkpoint MODEL.ckpt")->required();
+  cmd->add_option("--out", flags->out, "MODEL: writes MODEL.onnx, MODEL.json and the checkpoint MODEL.ckpt")
+      ->required();
   cmd->add_option("--epochs", flags->epochs, "Epochs (an epoch = train images / batch steps)")->capture_default_str();
   cmd->add_option("--steps", flags->steps, "Total steps instead of --epochs (a short run)");
   cmd->add_option("--width", flags->width, "Channels at full resolution, doubling per level")->capture_default_str();

@@ -58,8 +58,10 @@ CameraModel CameraModel::FromFieldOfView(int width, int height, double horizonta
 }
 
 void CameraModel::Check() const {
-  if (width <= 0 || width > 16384) throw InputError("camera: image_width = " + std::to_string(width) + " must lie in [1, 16384]");
-  if (height <= 0 || height > 16384) throw InputError("camera: image_height = " + std::to_string(height) + " must lie in [1, 16384]");
+  if (width <= 0 || width > 16384)
+    throw InputError("camera: image_width = " + std::to_string(width) + " must lie in [1, 16384]");
+  if (height <= 0 || height > 16384)
+    throw InputError("camera: image_height = " + std::to_string(height) + " must lie in [1, 16384]");
   if (!(fx > 0.0) || !std::isfinite(fx)) throw InputError("camera: fx = " + std::to_string(fx) + " must be positive");
   if (!(fy > 0.0) || !std::isfinite(fy)) throw InputError("camera: fy = " + std::to_string(fy) + " must be positive");
   if (!std::isfinite(cx) || !std::isfinite(cy)) throw InputError("camera: cx, cy must be finite");
@@ -73,7 +75,8 @@ CameraModel ReadCameraYaml(const std::filesystem::path& path) {
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError("cannot read camera file '" + path.string() + "'");
   cv::FileStorage fs;
   try {
-    if (!fs.open(path.string(), cv::FileStorage::READ)) throw InputError("cannot read camera file '" + path.string() + "'");
+    if (!fs.open(path.string(), cv::FileStorage::READ))
+      throw InputError("cannot read camera file '" + path.string() + "'");
   } catch (const cv::Exception& e) {
     throw InputError("camera file '" + path.string() + "' is not valid OpenCV YAML: " + e.what());
   }

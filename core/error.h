@@ -12,7 +12,7 @@ class InputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Exit codes shared by every subcommand (DESIGN.md §2).
+// Exit codes shared by every subcommand (docs/design/contract.md §2).
 enum ExitCode : int {
   kExitOk = 0,
   kExitCheckFailed = 1,

@@ -7,10 +7,10 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
-#include <stdexcept>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <stdexcept>
 #include <string_view>
 
 #include "core/atomic_write.h"
@@ -33,14 +33,18 @@ cv::Mat ReadImageBgr8(const std::filesystem::path& path) {
   if (!ok) throw InputError("cannot decode image '" + path.string() + "': " + input->geterror());
   cv::Mat bgr;
   switch (spec.nchannels) {
-    case 1: cv::cvtColor(pixels, bgr, cv::COLOR_GRAY2BGR); break;
+    case 1:
+      cv::cvtColor(pixels, bgr, cv::COLOR_GRAY2BGR);
+      break;
     case 2: {
       cv::Mat grey;
       cv::extractChannel(pixels, grey, 0);
       cv::cvtColor(grey, bgr, cv::COLOR_GRAY2BGR);
       break;
     }
-    case 3: cv::cvtColor(pixels, bgr, cv::COLOR_RGB2BGR); break;
+    case 3:
+      cv::cvtColor(pixels, bgr, cv::COLOR_RGB2BGR);
+      break;
     default: {
       cv::Mat rgb;
       cv::Mat channels[3];
@@ -77,11 +81,25 @@ std::vector<uint8_t> EncodePng(const cv::Mat& image, int compression_level) {
   int bytes_per_sample = 1;
   uint8_t colour_type = 0;
   switch (image.type()) {
-    case CV_8UC1: channels = 1; colour_type = 0; break;
-    case CV_8UC3: channels = 3; colour_type = 2; break;
-    case CV_8UC4: channels = 4; colour_type = 6; break;
-    case CV_16UC1: channels = 1; colour_type = 0; bytes_per_sample = 2; break;
-    default: throw std::invalid_argument("EncodePng: unsupported image type " + std::to_string(image.type()));
+    case CV_8UC1:
+      channels = 1;
+      colour_type = 0;
+      break;
+    case CV_8UC3:
+      channels = 3;
+      colour_type = 2;
+      break;
+    case CV_8UC4:
+      channels = 4;
+      colour_type = 6;
+      break;
+    case CV_16UC1:
+      channels = 1;
+      colour_type = 0;
+      bytes_per_sample = 2;
+      break;
+    default:
+      throw std::invalid_argument("EncodePng: unsupported image type " + std::to_string(image.type()));
   }
   const size_t row_bytes = static_cast<size_t>(image.cols) * channels * bytes_per_sample;
   std::vector<uint8_t> filtered((row_bytes + 1) * static_cast<size_t>(image.rows));

@@ -6,7 +6,7 @@
 
 namespace yardstick {
 
-// Marker-frame geometry of a 29-module symbol (DESIGN.md §3). The marker frame has its origin
+// Marker-frame geometry of a 29-module symbol (docs/design/contract.md §3). The marker frame has its origin
 // at the symbol's centre, x towards the top-right finder, y up the sheet, z out of the face.
 // `side_m` is the symbol side without the quiet zone.
 

@@ -69,9 +69,7 @@ PayloadParseResult Reject(std::string why) { return {std::nullopt, std::move(why
 
 }  // namespace
 
-bool IsQrAlphanumeric(char c) {
-  return IsDigitOrUpper(c) || (c != '\0' && std::strchr(" $%*+-./:", c) != nullptr);
-}
+bool IsQrAlphanumeric(char c) { return IsDigitOrUpper(c) || (c != '\0' && std::strchr(" $%*+-./:", c) != nullptr); }
 
 PayloadParseResult ParsePayload(std::string_view text) {
   if (text.size() > kMaxPayloadLength) {
@@ -104,8 +102,7 @@ PayloadParseResult ParsePayload(std::string_view text) {
   for (int i = 0; i < 3; ++i) {
     if (!ParseSignedMm(parts[3 + i], axes[i])) {
       return Reject(std::string("ground payload: ") + axis_names[i] +
-                    " must be signed integer millimetres like +0 or -1250, got '" +
-                    std::string(parts[3 + i]) + "'");
+                    " must be signed integer millimetres like +0 or -1250, got '" + std::string(parts[3 + i]) + "'");
     }
   }
   int64_t yaw = 0;

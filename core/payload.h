@@ -7,7 +7,7 @@
 
 namespace yardstick {
 
-// Payload schema (DESIGN.md §3). Every payload fits version 3-H in alphanumeric mode.
+// Payload schema (docs/design/contract.md §3). Every payload fits version 3-H in alphanumeric mode.
 inline constexpr int kMaxPayloadLength = 35;  // alphanumeric capacity of version 3-H
 inline constexpr int kMaxItemLength = 29;
 inline constexpr int kMaxGroundIdLength = 6;
@@ -19,8 +19,8 @@ struct GroundPayload {
   int64_t x_mm = 0;
   int64_t y_mm = 0;
   int64_t z_mm = 0;
-  int yaw_deg = 0;     // 0-359, counter-clockwise from world +x
-  int side_mm = 200;   // 1-9999, the 29-module symbol without quiet zone
+  int yaw_deg = 0;    // 0-359, counter-clockwise from world +x
+  int side_mm = 200;  // 1-9999, the 29-module symbol without quiet zone
 };
 
 // `YS1:I:<item>`: an inventory code; the item is 1-29 alphanumeric characters without ':'.

@@ -24,7 +24,8 @@ Pose PoseFromJson(const Json& json, const std::string& what) {
   for (int r = 0; r < 4; ++r) {
     if (!json[r].is_array() || json[r].size() != 4) throw InputError(what + ": expected a 4x4 row-major array");
     for (int c = 0; c < 4; ++c) {
-      if (!json[r][c].is_number()) throw InputError(what + ": entry (" + std::to_string(r) + "," + std::to_string(c) + ") is not a number");
+      if (!json[r][c].is_number())
+        throw InputError(what + ": entry (" + std::to_string(r) + "," + std::to_string(c) + ") is not a number");
       m(r, c) = json[r][c].get<double>();
     }
   }
@@ -41,7 +42,8 @@ Pose PoseFromJson(const Json& json, const std::string& what) {
 
 Pose GroundMarkerPose(const GroundPayload& payload) {
   Pose pose = Pose::Identity();
-  pose.linear() = Eigen::AngleAxisd(payload.yaw_deg * std::numbers::pi / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  pose.linear() =
+      Eigen::AngleAxisd(payload.yaw_deg * std::numbers::pi / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   pose.translation() = Eigen::Vector3d(payload.x_mm, payload.y_mm, payload.z_mm) / 1000.0;
   return pose;
 }
@@ -76,7 +78,8 @@ std::vector<TumPose> ReadTumFile(const std::filesystem::path& path) {
     }
     Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
     if (std::abs(q.norm() - 1.0) > 1e-6) {
-      throw InputError("'" + path.string() + "' line " + std::to_string(line_number) + ": quaternion is not unit length");
+      throw InputError("'" + path.string() + "' line " + std::to_string(line_number) +
+                       ": quaternion is not unit length");
     }
     TumPose pose;
     pose.timestamp_s = v[0];

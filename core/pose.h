@@ -21,7 +21,7 @@ Json PoseToJson(const Pose& pose);
 Pose PoseFromJson(const Json& json, const std::string& what);
 
 // T_world_marker of a ground code lying face up: its position, and its x axis `yaw` degrees
-// counter-clockwise from world +x (DESIGN.md §3).
+// counter-clockwise from world +x (docs/design/contract.md §3).
 Pose GroundMarkerPose(const GroundPayload& payload);
 
 // One line of a TUM trajectory: `timestamp tx ty tz qx qy qz qw` of T_world_camera.

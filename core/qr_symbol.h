@@ -7,7 +7,7 @@
 namespace yardstick {
 
 inline constexpr int kQrVersion = 3;
-inline constexpr int kQrModules = 29;          // 17 + 4 * version
+inline constexpr int kQrModules = 29;  // 17 + 4 * version
 inline constexpr int kQuietZoneModules = 4;
 inline constexpr int kQrModulesWithQuietZone = kQrModules + 2 * kQuietZoneModules;
 

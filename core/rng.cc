@@ -79,8 +79,6 @@ uint64_t ItemSeed(uint64_t seed, std::string_view stream, uint64_t index) {
   return SplitMix64(x);
 }
 
-Rng MakeItemRng(uint64_t seed, std::string_view stream, uint64_t index) {
-  return Rng(ItemSeed(seed, stream, index));
-}
+Rng MakeItemRng(uint64_t seed, std::string_view stream, uint64_t index) { return Rng(ItemSeed(seed, stream, index)); }
 
 }  // namespace yardstick

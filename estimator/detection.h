@@ -15,7 +15,7 @@ namespace yardstick {
 
 // A point of the symbol's function patterns: `module` in module coordinates (module (c, r) has
 // its centre at (c, r); its corners lie at half-integers), `pixel` where it was found (raw image
-// pixels). Its marker-frame position is ((c - 14) s, (14 - r) s, 0), s = side / 29 (DESIGN.md §3).
+// pixels). Its marker-frame position is ((c - 14) s, (14 - r) s, 0), s = side / 29 (docs/design/contract.md §3).
 struct PatternPoint {
   Eigen::Vector2d module = Eigen::Vector2d::Zero();
   Eigen::Vector2d pixel = Eigen::Vector2d::Zero();
@@ -24,7 +24,7 @@ struct PatternPoint {
 // One decoded code in one frame. All points are raw image pixels (distorted, as detected),
 // OpenCV convention.
 struct CodeDetection {
-  std::string payload;                      // decoded text, untrusted (may be outside the schema)
+  std::string payload;  // decoded text, untrusted (may be outside the schema)
   // approxPolyDP quad as the paper fits it: TL, TR, BR, BL.
   std::array<Eigen::Vector2d, 4> quad = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(),
                                          Eigen::Vector2d::Zero()};

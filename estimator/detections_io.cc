@@ -16,7 +16,9 @@ double Finite(double v, const char* field) {
   return v;
 }
 
-Json PointToJson(const Eigen::Vector2d& p, const char* field) { return Json::array({Finite(p.x(), field), Finite(p.y(), field)}); }
+Json PointToJson(const Eigen::Vector2d& p, const char* field) {
+  return Json::array({Finite(p.x(), field), Finite(p.y(), field)});
+}
 
 Json PointsToJson(const std::array<Eigen::Vector2d, 4>& points, const char* field) {
   Json out = Json::array();
@@ -60,7 +62,8 @@ class Reader {
   int64_t Integer(const Json& v, const std::string& field, int64_t lo, int64_t hi) const {
     if (!v.is_number_integer()) Fail(field, "is not an integer");
     const int64_t i = v.get<int64_t>();
-    if (i < lo || i > hi) Fail(field, "= " + std::to_string(i) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    if (i < lo || i > hi)
+      Fail(field, "= " + std::to_string(i) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
     return i;
   }
   std::string String(const Json& v, const std::string& field) const {
@@ -98,7 +101,9 @@ class Reader {
     }
     return out;
   }
-  static std::string Join(const std::string& path, const std::string& name) { return path.empty() ? name : path + "." + name; }
+  static std::string Join(const std::string& path, const std::string& name) {
+    return path.empty() ? name : path + "." + name;
+  }
 
  private:
   std::string where_;
@@ -111,9 +116,9 @@ Json DetectionsHeaderToJson(const DetectionsHeader& header) {
   Json camera = Json::object();
   camera["image_width"] = c.width;
   camera["image_height"] = c.height;
-  camera["camera_matrix"] = Json::array({Json::array({Finite(c.fx, "fx"), 0.0, Finite(c.cx, "cx")}),
-                                         Json::array({0.0, Finite(c.fy, "fy"), Finite(c.cy, "cy")}),
-                                         Json::array({0.0, 0.0, 1.0})});
+  camera["camera_matrix"] =
+      Json::array({Json::array({Finite(c.fx, "fx"), 0.0, Finite(c.cx, "cx")}),
+                   Json::array({0.0, Finite(c.fy, "fy"), Finite(c.cy, "cy")}), Json::array({0.0, 0.0, 1.0})});
   Json distortion = Json::array();
   for (double d : c.distortion) distortion.push_back(Finite(d, "distortion"));
   camera["distortion_coefficients"] = distortion;
@@ -167,8 +172,10 @@ DetectionsHeader DetectionsHeaderFromJson(const Json& json, const std::string& w
   c.fy = r.Number(k[1][1], "camera.camera_matrix[1][1]");
   c.cy = r.Number(k[1][2], "camera.camera_matrix[1][2]");
   const Json& d = r.Field(camera, "distortion_coefficients", "camera");
-  if (!d.is_array() || d.size() != 5) r.Fail("camera.distortion_coefficients", "does not hold 5 numbers (k1 k2 p1 p2 k3)");
-  for (int i = 0; i < 5; ++i) c.distortion[i] = r.Number(d[i], "camera.distortion_coefficients[" + std::to_string(i) + "]");
+  if (!d.is_array() || d.size() != 5)
+    r.Fail("camera.distortion_coefficients", "does not hold 5 numbers (k1 k2 p1 p2 k3)");
+  for (int i = 0; i < 5; ++i)
+    c.distortion[i] = r.Number(d[i], "camera.distortion_coefficients[" + std::to_string(i) + "]");
   try {
     c.Check();
   } catch (const InputError& e) {

@@ -1,6 +1,6 @@
 #pragma once
 
-// The detections file (`estimate --detections-out`, `--from-detections`; DESIGN.md §4): JSON
+// The detections file (`estimate --detections-out`, `--from-detections`; docs/design/contract.md §4): JSON
 // lines. Line 1 is the header (camera, source, segmenter), then one line per frame with its
 // decoded codes in raw image pixels. Doubles are written as the shortest text that reads back
 // to the same value, so the back half gives the same estimate.json from the file as from memory.

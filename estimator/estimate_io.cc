@@ -71,7 +71,8 @@ Json EstimateToJson(const DetectionsHeader& header, const EstimatorOptions& opti
       frame["reprojection_rms_px"] = Finite(f.pose.rms_reprojection_px, "reprojection_rms_px");
       if (f.pose.references > 1) frame["references"] = f.pose.references;  // --all-references joined more codes
       if (f.pose.has_alternative) {
-        frame["T_world_camera_alternative"] = FinitePose(f.pose.T_world_camera_alternative, "T_world_camera_alternative");
+        frame["T_world_camera_alternative"] =
+            FinitePose(f.pose.T_world_camera_alternative, "T_world_camera_alternative");
         frame["reprojection_rms_alternative_px"] = Finite(f.pose.rms_alternative_px, "reprojection_rms_alternative_px");
         frame["alternative_chosen"] = f.pose.alternative_chosen;
       }
@@ -181,7 +182,8 @@ std::vector<EstimatedPosition> ReadEstimatedPositions(const std::filesystem::pat
         const Json& c = e["covariance_m2"];
         bool ok = c.is_array() && c.size() == 9;
         for (size_t k = 0; ok && k < 9; ++k) ok = c[k].is_number();
-        if (!ok) throw InputError(where + ": field '" + field + ".covariance_m2' is not a 9-number row-major 3x3 array");
+        if (!ok)
+          throw InputError(where + ": field '" + field + ".covariance_m2' is not a 9-number row-major 3x3 array");
         for (int r = 0; r < 3; ++r) {
           for (int col = 0; col < 3; ++col) p.covariance(r, col) = c[3 * r + col].get<double>();
         }

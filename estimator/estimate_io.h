@@ -1,6 +1,6 @@
 #pragma once
 
-// estimate.json (DESIGN.md §4): the variant flags, per frame the estimated T_world_camera and
+// estimate.json (docs/design/contract.md §4): the variant flags, per frame the estimated T_world_camera and
 // the DBSCAN label of each inventory code in it, per inventory payload the world position or a
 // status saying why none, with frames and pairs used. Everything except the `timings` object
 // (last key) is a function of the detections and the options: same inputs, same bytes.
@@ -32,7 +32,7 @@ void WriteEstimateJson(const std::filesystem::path& path, const DetectionsHeader
 // What eval needs back: per inventory payload, its status and position.
 struct EstimatedPosition {
   std::string payload;
-  std::string status;  // "ok" or why none (position_estimator.h)
+  std::string status;                                  // "ok" or why none (position_estimator.h)
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // valid when status == "ok"
   int frames_used = 0;
   int64_t pairs_used = 0;

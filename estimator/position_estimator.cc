@@ -6,13 +6,13 @@
 
 #include "core/error.h"
 #include "core/parallel_for.h"
-#include "estimator/code_centre.h"
-#include "estimator/dbscan.h"
-#include "estimator/pose_ambiguity.h"
-#include "estimator/pose_refinement.h"
-#include "estimator/ray_least_squares.h"
-#include "estimator/reprojection_position.h"
-#include "estimator/triangulation.h"
+#include "estimator/pose/pose_ambiguity.h"
+#include "estimator/pose/pose_refinement.h"
+#include "estimator/position/code_centre.h"
+#include "estimator/position/dbscan.h"
+#include "estimator/position/ray_least_squares.h"
+#include "estimator/position/reprojection_position.h"
+#include "estimator/position/triangulation.h"
 
 namespace yardstick {
 
@@ -39,9 +39,12 @@ void EstimatorOptions::Check() const {
 
 std::string_view ToString(PositionMethod method) {
   switch (method) {
-    case PositionMethod::kPairwise: return "pairwise";
-    case PositionMethod::kRays: return "rays";
-    case PositionMethod::kReprojection: return "reprojection";
+    case PositionMethod::kPairwise:
+      return "pairwise";
+    case PositionMethod::kRays:
+      return "rays";
+    case PositionMethod::kReprojection:
+      return "reprojection";
   }
   return "?";
 }
@@ -85,11 +88,16 @@ std::string_view VariantName(const EstimatorOptions& options) {
 
 std::string_view ToString(InventoryStatus status) {
   switch (status) {
-    case InventoryStatus::kOk: return "ok";
-    case InventoryStatus::kNoGroundFrames: return "no_ground_frames";
-    case InventoryStatus::kTooFewFrames: return "too_few_frames";
-    case InventoryStatus::kNoCluster: return "no_cluster";
-    case InventoryStatus::kDegenerate: return "degenerate";
+    case InventoryStatus::kOk:
+      return "ok";
+    case InventoryStatus::kNoGroundFrames:
+      return "no_ground_frames";
+    case InventoryStatus::kTooFewFrames:
+      return "too_few_frames";
+    case InventoryStatus::kNoCluster:
+      return "no_cluster";
+    case InventoryStatus::kDegenerate:
+      return "degenerate";
   }
   return "?";
 }
@@ -124,8 +132,7 @@ CodeRange OwnRange(const CodeDetection& code, const CameraModel& camera, const E
   const Eigen::Vector3d t = refined.T_camera_marker.translation();
   const Eigen::Vector3d u = t.normalized();
   const double sigma2_px = std::max(refined.chi2_px2 / refined.dof, 1e-4);
-  const double variance =
-      sigma2_px * u.dot(refined.information_inverse.block<3, 3>(3, 3) * u);
+  const double variance = sigma2_px * u.dot(refined.information_inverse.block<3, 3>(3, 3) * u);
   if (!(variance > 0.0) || !std::isfinite(variance) || !t.allFinite()) return out;
   out.range_m = t.norm();
   out.sigma_m = std::sqrt(variance);
@@ -150,9 +157,9 @@ EstimateResult EstimatePositions(const DetectionsHeader& header, const std::vect
   std::vector<ClassifiedCodes> classified(frames.size());
   ParallelFor(frames.size(), options.num_threads, [&](size_t f) {
     classified[f] = ClassifyCodes(frames[f]);
-    result.frames[f].pose = EstimateFramePose(frames[f], classified[f], camera, options.keypoints, options.pnp,
-                                              options.disambiguate_pose || options.keep_pose_alternatives,
-                                              options.references);
+    result.frames[f].pose =
+        EstimateFramePose(frames[f], classified[f], camera, options.keypoints, options.pnp,
+                          options.disambiguate_pose || options.keep_pose_alternatives, options.references);
   });
   for (size_t f = 0; f < frames.size(); ++f) {
     const FrameDetections& frame = frames[f];
@@ -221,8 +228,8 @@ EstimateResult EstimatePositions(const DetectionsHeader& header, const std::vect
         if (classified[f].ground[g].code == pose.ground_code) primary = g;
       }
       // The points the pose was solved from (gated, every reference code with --all-references).
-      const Correspondences points = ReferenceCorrespondences(frames[f], classified[f], primary, camera, options.keypoints,
-                                                              result.pnp_used, options.references);
+      const Correspondences points = ReferenceCorrespondences(frames[f], classified[f], primary, camera,
+                                                              options.keypoints, result.pnp_used, options.references);
       refined[f] = RefineMarkerPose(points.object, points.image, camera, pose.T_camera_marker, refine);
       if (!refined[f].ok || !options.refine_pose) return;
       const Pose T_world_camera = CameraPoseInWorld(pose.T_world_marker, refined[f].T_camera_marker);

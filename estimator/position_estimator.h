@@ -1,7 +1,7 @@
 #pragma once
 
 // The estimator's back half: detections -> per-frame drone poses -> per inventory code DBSCAN
-// over drone positions -> rays -> triangulated world position (DESIGN.md §5). Pure: no images,
+// over drone positions -> rays -> triangulated world position (docs/design/contract.md §5). Pure: no images,
 // no files; estimate_io.h writes the result.
 
 #include <cstdint>
@@ -13,8 +13,8 @@
 
 #include "core/pose.h"
 #include "estimator/detection.h"
-#include "estimator/drone_pose.h"
-#include "estimator/pnp.h"
+#include "estimator/pose/drone_pose.h"
+#include "estimator/pose/pnp.h"
 
 namespace yardstick {
 
@@ -33,10 +33,10 @@ struct EstimatorOptions {
   // keypoint sets, where OpenCV 4.6's EPnP (the paper's solver) is > 1 cm off for a large share
   // of views (bench/estimate/pnp_accuracy_bench, docs).
   PnpMethod pnp = PnpMethod::kIppe;
-  bool use_dbscan = true;       // --no-dbscan clears it
-  bool use_correction = true;   // --no-correction clears it: plain instead of sin-weighted mean
-  double dbscan_eps = 0.2;      // --dbscan-eps, metres
-  int dbscan_min_pts = 3;       // --dbscan-min-pts
+  bool use_dbscan = true;      // --no-dbscan clears it
+  bool use_correction = true;  // --no-correction clears it: plain instead of sin-weighted mean
+  double dbscan_eps = 0.2;     // --dbscan-eps, metres
+  int dbscan_min_pts = 3;      // --dbscan-min-pts
   // Pair rules (triangulation.h): sin(theta) <= min_sin_angle is parallel; drone positions
   // within min_baseline_m are the same.
   double min_sin_angle = 1e-9;
@@ -45,8 +45,8 @@ struct EstimatorOptions {
 
   // Beyond the paper (docs/best-estimator.md). Defaults: the paper's method.
   PositionMethod position = PositionMethod::kPairwise;  // --position
-  bool disambiguate_pose = false;  // --disambiguate: IPPE's two solutions, chosen over the flight
-  bool refine_pose = false;        // --refine-pose: Ceres reprojection refinement with Huber loss
+  bool disambiguate_pose = false;                       // --disambiguate: IPPE's two solutions, chosen over the flight
+  bool refine_pose = false;                             // --refine-pose: Ceres reprojection refinement with Huber loss
   // --fuse-code-pose (needs --position reprojection): each sighting's own PnP on the inventory
   // code, whose side is known, adds the camera-to-code distance to the reprojection solve.
   bool fuse_code_pose = false;
@@ -69,7 +69,7 @@ struct EstimatorOptions {
 // better: docs/best-estimator.md). Sets the fields a preset owns and leaves the others.
 void ApplyMethodPreset(std::string_view method, EstimatorOptions& options);  // throws InputError naming --method
 
-// "base", "proposed", "without_dbscan", "without_correction" (DESIGN.md §5).
+// "base", "proposed", "without_dbscan", "without_correction" (docs/design/contract.md §5).
 std::string_view VariantName(const EstimatorOptions& options);
 
 // One inventory code as seen in one frame.
@@ -102,8 +102,8 @@ struct InventoryEstimate {
   std::string item;
   InventoryStatus status = InventoryStatus::kNoGroundFrames;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // world, valid when kOk
-  int frames_seen = 0;     // frames in which it was decoded
-  int frames_counted = 0;  // ... that also have a drone pose (DESIGN.md §5 "count")
+  int frames_seen = 0;                                 // frames in which it was decoded
+  int frames_counted = 0;  // ... that also have a drone pose (docs/design/contract.md §5 "count")
   int frames_used = 0;     // ... kept by DBSCAN (all counted frames without DBSCAN), less --consensus's rejects
   int clusters = 0;        // DBSCAN clusters among the counted frames
   int64_t pairs_used = 0;
@@ -117,13 +117,13 @@ struct EstimateTimings {
   double dbscan_ms = 0.0;
   double triangulation_ms = 0.0;  // the position step, whichever method
   double disambiguation_ms = 0.0;
-  double refinement_ms = 0.0;     // Ceres pose refinement / pose covariances
+  double refinement_ms = 0.0;  // Ceres pose refinement / pose covariances
   double total_ms = 0.0;
 };
 
 struct EstimateResult {
-  PnpMethod pnp_used = PnpMethod::kIppe;  // differs from the option when IPPE_SQUARE falls back
-  std::vector<FrameEstimate> frames;      // in input order
+  PnpMethod pnp_used = PnpMethod::kIppe;     // differs from the option when IPPE_SQUARE falls back
+  std::vector<FrameEstimate> frames;         // in input order
   std::vector<InventoryEstimate> inventory;  // sorted by payload
   int frames_with_pose = 0;
   int payloads_outside_schema = 0;  // summed over frames

@@ -62,7 +62,8 @@ PaperFigure PaperTable2(const AblationVariant& variant, KeypointSet keypoints) {
 void AblationOptions::Check() const {
   if (pnp.empty()) throw InputError("--pnp: give at least one solver");
   if (!(dbscan_eps > 0.0)) throw InputError("--dbscan-eps = " + std::to_string(dbscan_eps) + ": must be positive");
-  if (dbscan_min_pts < 1) throw InputError("--dbscan-min-pts = " + std::to_string(dbscan_min_pts) + ": must be at least 1");
+  if (dbscan_min_pts < 1)
+    throw InputError("--dbscan-min-pts = " + std::to_string(dbscan_min_pts) + ": must be at least 1");
 }
 
 std::vector<AblationCell> RunAblation(const std::vector<AblationRun>& runs, const AblationOptions& options) {
@@ -136,7 +137,8 @@ std::vector<BeyondPaperRow> BeyondPaperRows(const AblationOptions& options) {
   return rows;
 }
 
-std::vector<BeyondPaperRow> RunBeyondPaperAblation(const std::vector<AblationRun>& runs, const AblationOptions& options) {
+std::vector<BeyondPaperRow> RunBeyondPaperAblation(const std::vector<AblationRun>& runs,
+                                                   const AblationOptions& options) {
   options.Check();
   std::vector<std::vector<TumPose>> trajectories;
   for (const AblationRun& run : runs) {
@@ -185,7 +187,9 @@ std::vector<std::string> BeyondPaperFindings(const std::vector<AblationCell>& ce
   // The paper's Proposed on data zone, the better of the solvers in the table.
   const AblationCell* reference = nullptr;
   for (const AblationCell& cell : cells) {
-    if (std::string(cell.variant->key) != "proposed" || cell.keypoints != KeypointSet::kDataZone || cell.errors.count == 0) continue;
+    if (std::string(cell.variant->key) != "proposed" || cell.keypoints != KeypointSet::kDataZone ||
+        cell.errors.count == 0)
+      continue;
     if (!reference || cell.errors.mean < reference->errors.mean) reference = &cell;
   }
   if (reference && best.errors.count > 0) {
@@ -194,12 +198,12 @@ std::vector<std::string> BeyondPaperFindings(const std::vector<AblationCell>& ce
     findings.push_back("best method: mean " + Fixed(best.errors.mean) + " m vs Proposed (data zone, " +
                        std::string(ToString(reference->pnp)) + ") " + Fixed(proposed) + " m: " +
                        Fixed(proposed / std::max(best.errors.mean, 1e-12), 1) + "x better; target <= " + Fixed(target) +
-                       " m (" + (proposed < 0.02 ? "1/2, Proposed under 2 cm" : "1/4 and <= 0.03 m") + "): " +
-                       (best.errors.mean <= target ? "met" : "not met"));
+                       " m (" + (proposed < 0.02 ? "1/2, Proposed under 2 cm" : "1/4 and <= 0.03 m") +
+                       "): " + (best.errors.mean <= target ? "met" : "not met"));
   }
   if (best.with_covariance > 0) {
-    findings.push_back("best method: " + std::to_string(best.inside_95) + " of " + std::to_string(best.with_covariance) +
-                       " located codes (" + Fixed(100.0 * best.coverage(), 1) +
+    findings.push_back("best method: " + std::to_string(best.inside_95) + " of " +
+                       std::to_string(best.with_covariance) + " located codes (" + Fixed(100.0 * best.coverage(), 1) +
                        "%) lie inside their 95% ellipsoid (target 90-99%)");
   }
   for (const BeyondPaperRow& row : rows) {
@@ -240,11 +244,12 @@ std::string AblationMarkdown(const std::vector<AblationCell>& cells, const std::
                              const std::vector<AblationRun>& runs, const std::vector<BeyondPaperRow>& beyond) {
   std::ostringstream md;
   md << "# Ablation (the paper's Table 2 layout)\n\n";
-  md << "Error of the estimated inventory positions in metres, pooled over every inventory code of "
-     << runs.size() << " run(s), one sample per code located. Paper: Yoon et al. 2023, Table 2.\n\n";
+  md << "Error of the estimated inventory positions in metres, pooled over every inventory code of " << runs.size()
+     << " run(s), one sample per code located. Paper: Yoon et al. 2023, Table 2.\n\n";
   for (const PnpMethod pnp : SolversOf(cells)) {
     md << "## PnP: " << ToString(pnp) << "\n\n";
-    md << "| Variant | Quad mean | Quad SD | Data zone mean | Data zone SD | located (quad / data zone) | Paper quad mean / SD | Paper data zone mean / SD |\n";
+    md << "| Variant | Quad mean | Quad SD | Data zone mean | Data zone SD | located (quad / data zone) | Paper quad "
+          "mean / SD | Paper data zone mean / SD |\n";
     md << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
     for (const AblationVariant& variant : kAblationVariants) {
       const AblationCell* q = Find(cells, variant.key, KeypointSet::kQuad, pnp);
@@ -252,8 +257,8 @@ std::string AblationMarkdown(const std::vector<AblationCell>& cells, const std::
       const PaperFigure pq = PaperTable2(variant, KeypointSet::kQuad);
       const PaperFigure pd = PaperTable2(variant, KeypointSet::kDataZone);
       md << "| " << variant.name << " | " << Fixed(q->errors.mean) << " | " << Fixed(q->errors.sd) << " | "
-         << Fixed(d->errors.mean) << " | " << Fixed(d->errors.sd) << " | " << q->errors.count << "/" << q->codes << " / "
-         << d->errors.count << "/" << d->codes << " | " << Fixed(pq.mean) << " / " << Fixed(pq.sd) << " | "
+         << Fixed(d->errors.mean) << " | " << Fixed(d->errors.sd) << " | " << q->errors.count << "/" << q->codes
+         << " / " << d->errors.count << "/" << d->codes << " | " << Fixed(pq.mean) << " / " << Fixed(pq.sd) << " | "
          << Fixed(pd.mean) << " / " << Fixed(pd.sd) << " |\n";
     }
     md << "\n";
@@ -301,10 +306,9 @@ std::string AblationCsv(const std::vector<AblationCell>& cells, const std::vecto
   for (const AblationCell& cell : cells) {
     const PaperFigure paper = PaperTable2(*cell.variant, cell.keypoints);
     const ErrorStats& e = cell.errors;
-    csv << cell.variant->key << "," << ToString(cell.keypoints) << "," << ToString(cell.pnp) << ","
-        << Fixed(e.mean, 6) << "," << Fixed(e.sd, 6) << "," << Fixed(e.median, 6) << "," << Fixed(e.p90, 6) << ","
-        << Fixed(e.max, 6) << "," << e.count << "," << cell.codes << "," << Fixed(paper.mean) << "," << Fixed(paper.sd)
-        << "\n";
+    csv << cell.variant->key << "," << ToString(cell.keypoints) << "," << ToString(cell.pnp) << "," << Fixed(e.mean, 6)
+        << "," << Fixed(e.sd, 6) << "," << Fixed(e.median, 6) << "," << Fixed(e.p90, 6) << "," << Fixed(e.max, 6) << ","
+        << e.count << "," << cell.codes << "," << Fixed(paper.mean) << "," << Fixed(paper.sd) << "\n";
   }
   for (const BeyondPaperRow& row : beyond) {
     const ErrorStats& e = row.errors;
@@ -319,7 +323,7 @@ namespace {
 
 // The error statistics every ablation row carries, for the table and the regression check.
 Json StatsJson(const ErrorStats& e, int codes) {
-  return {{"mean_m", e.mean}, {"sd_m", e.sd},    {"median_m", e.median}, {"p90_m", e.p90},
+  return {{"mean_m", e.mean}, {"sd_m", e.sd},       {"median_m", e.median}, {"p90_m", e.p90},
           {"max_m", e.max},   {"located", e.count}, {"codes", codes}};
 }
 
@@ -340,9 +344,11 @@ Json AblationJson(const std::vector<AblationCell>& cells, const std::vector<std:
   }
   Json run_list = Json::array();
   for (const AblationRun& run : runs) {
-    run_list.push_back({{"run", run.run_dir.string()}, {"frames", run.frames.size()}, {"segmenter", run.header.segmenter}});
+    run_list.push_back(
+        {{"run", run.run_dir.string()}, {"frames", run.frames.size()}, {"segmenter", run.header.segmenter}});
   }
-  Json out = {{"format", "yardstick-ablation"}, {"version", 1}, {"runs", run_list}, {"cells", rows}, {"findings", findings}};
+  Json out = {
+      {"format", "yardstick-ablation"}, {"version", 1}, {"runs", run_list}, {"cells", rows}, {"findings", findings}};
   if (!beyond.empty()) {
     Json extra = Json::array();
     for (const BeyondPaperRow& row : beyond) {

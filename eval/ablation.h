@@ -6,14 +6,14 @@
 
 #include "core/json_io.h"
 #include "estimator/detection.h"
-#include "estimator/pnp.h"
+#include "estimator/pose/pnp.h"
 #include "estimator/position_estimator.h"
 #include "eval/run_truth.h"
 #include "eval/score.h"
 
 namespace yardstick {
 
-// The paper's four variants (DESIGN.md §5).
+// The paper's four variants (docs/design/contract.md §5).
 struct AblationVariant {
   const char* name;  // as in the paper's Table 2
   const char* key;   // as in files
@@ -46,8 +46,8 @@ struct AblationCell {
   const AblationVariant* variant = nullptr;
   KeypointSet keypoints = KeypointSet::kQuad;
   PnpMethod pnp = PnpMethod::kEpnp;
-  ErrorStats errors;            // pooled: one sample per inventory code of every run
-  int codes = 0;                // inventory codes of all runs
+  ErrorStats errors;                // pooled: one sample per inventory code of every run
+  int codes = 0;                    // inventory codes of all runs
   std::vector<CodeScore> per_code;  // run order, then markers.json order
   std::vector<std::string> per_code_run;
 };
@@ -80,7 +80,9 @@ struct BeyondPaperRow {
   std::vector<CodeScore> per_code;
   std::vector<std::string> per_code_run;
   double coverage() const { return with_covariance > 0 ? static_cast<double>(inside_95) / with_covariance : 0.0; }
-  double flip_rate() const { return frames_with_alternative > 0 ? static_cast<double>(flips) / frames_with_alternative : 0.0; }
+  double flip_rate() const {
+    return frames_with_alternative > 0 ? static_cast<double>(flips) / frames_with_alternative : 0.0;
+  }
 };
 
 // The switches, cumulative: Proposed (data zone, IPPE), + disambiguation, + pattern points,
@@ -88,7 +90,8 @@ struct BeyondPaperRow {
 // pose, + reprojection consensus, + every reference code (= `--method best`).
 std::vector<BeyondPaperRow> BeyondPaperRows(const AblationOptions& options);
 // Runs them (reads each run's groundtruth.txt for the flip rate when it exists).
-std::vector<BeyondPaperRow> RunBeyondPaperAblation(const std::vector<AblationRun>& runs, const AblationOptions& options);
+std::vector<BeyondPaperRow> RunBeyondPaperAblation(const std::vector<AblationRun>& runs,
+                                                   const AblationOptions& options);
 
 // The qualitative checks, as sentences: data zone better than quad? Proposed <= Base? ...
 std::vector<std::string> AblationFindings(const std::vector<AblationCell>& cells);

@@ -3,15 +3,16 @@
 #include <map>
 
 #include "core/rng.h"
-#include "estimator/code_centre.h"
-#include "estimator/drone_pose.h"
-#include "estimator/triangulation.h"
+#include "estimator/pose/drone_pose.h"
+#include "estimator/position/code_centre.h"
+#include "estimator/position/triangulation.h"
 
 namespace yardstick {
 
-std::vector<PairError> TriangulationPairErrors(const DetectionsHeader& header, const std::vector<FrameDetections>& frames,
-                                               const EstimateResult& result, const EstimatorOptions& options,
-                                               const std::vector<TruthMarker>& truth, const PairErrorOptions& sampling) {
+std::vector<PairError> TriangulationPairErrors(const DetectionsHeader& header,
+                                               const std::vector<FrameDetections>& frames, const EstimateResult& result,
+                                               const EstimatorOptions& options, const std::vector<TruthMarker>& truth,
+                                               const PairErrorOptions& sampling) {
   std::map<std::string, Eigen::Vector3d> truth_position;
   for (const TruthMarker& m : truth) {
     if (!m.ground) truth_position.emplace(m.payload, m.T_world_marker.translation());
@@ -31,7 +32,8 @@ std::vector<PairError> TriangulationPairErrors(const DetectionsHeader& header, c
       if (!code.kept) continue;
       for (const ClassifiedCodes::Inventory& inventory : classified.inventory) {
         if (inventory.payload != code.payload) continue;
-        const Eigen::Vector3d ray_camera = CodeCentreRay(header.camera, frames[f].codes[inventory.code], options.keypoints);
+        const Eigen::Vector3d ray_camera =
+            CodeCentreRay(header.camera, frames[f].codes[inventory.code], options.keypoints);
         Ray ray;
         ray.origin = estimate.pose.drone_position;
         ray.direction = (estimate.pose.T_world_camera.linear() * ray_camera).normalized();
@@ -57,9 +59,8 @@ std::vector<PairError> TriangulationPairErrors(const DetectionsHeader& header, c
     const uint64_t code_seed = ItemSeed(sampling.seed, code.payload, 0);
     for (int64_t a = 0; a < n; ++a) {
       for (int64_t b = a + 1; b < n; ++b) {
-        if (subsample &&
-            ItemSeed(code_seed, "pair", static_cast<uint64_t>(a * n + b)) % static_cast<uint64_t>(pairs) >=
-                static_cast<uint64_t>(sampling.max_pairs_per_code)) {
+        if (subsample && ItemSeed(code_seed, "pair", static_cast<uint64_t>(a * n + b)) % static_cast<uint64_t>(pairs) >=
+                             static_cast<uint64_t>(sampling.max_pairs_per_code)) {
           continue;
         }
         const PairMidpoint pair = RayPairMidpoint(r[a], r[b], triangulation);

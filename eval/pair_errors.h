@@ -18,7 +18,7 @@
 namespace yardstick {
 
 struct PairError {
-  int code = 0;  // index into EstimateResult::inventory
+  int code = 0;              // index into EstimateResult::inventory
   int ray_a = 0, ray_b = 0;  // ray indices among the code's kept frames, in frame order, a < b
   double sin_angle = 0.0;
   double error_m = 0.0;  // |midpoint - true position|
@@ -35,8 +35,9 @@ struct PairErrorOptions {
 // Over the codes with status ok that have a marker with the same payload in `truth`; codes
 // without one are skipped. `result` must come from EstimatePositions(header, frames, options)
 // (it rebuilds the rays from the frames marked kept, exactly as the estimator built them).
-std::vector<PairError> TriangulationPairErrors(const DetectionsHeader& header, const std::vector<FrameDetections>& frames,
-                                               const EstimateResult& result, const EstimatorOptions& options,
-                                               const std::vector<TruthMarker>& truth, const PairErrorOptions& sampling = {});
+std::vector<PairError> TriangulationPairErrors(const DetectionsHeader& header,
+                                               const std::vector<FrameDetections>& frames, const EstimateResult& result,
+                                               const EstimatorOptions& options, const std::vector<TruthMarker>& truth,
+                                               const PairErrorOptions& sampling = {});
 
 }  // namespace yardstick

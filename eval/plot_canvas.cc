@@ -272,7 +272,8 @@ void DrawText(cv::Mat& image, const std::string& text, double x, double y, const
     int baseline = 0;
     const cv::Size size = cv::getTextSize(line, kFont, s.scale, s.thickness, &baseline);
     const double left = h == HAlign::kLeft ? x : h == HAlign::kCentre ? x - size.width / 2.0 : x - size.width;
-    cv::putText(image, line, cv::Point(static_cast<int>(std::lround(left)), static_cast<int>(std::lround(top + size.height + 2))),
+    cv::putText(image, line,
+                cv::Point(static_cast<int>(std::lround(left)), static_cast<int>(std::lround(top + size.height + 2))),
                 kFont, s.scale, s.colour, s.thickness, cv::LINE_AA);
     top += line_height;
   }
@@ -287,17 +288,19 @@ void DrawTextVertical(cv::Mat& image, const std::string& text, double x, double 
   DrawText(tile, text, tile.cols / 2.0, tile.rows / 2.0, s, HAlign::kCentre, VAlign::kMiddle);
   cv::Mat turned;
   cv::rotate(tile, turned, cv::ROTATE_90_COUNTERCLOCKWISE);
-  cv::Rect at(static_cast<int>(std::lround(x - turned.cols / 2.0)), static_cast<int>(std::lround(y - turned.rows / 2.0)),
-              turned.cols, turned.rows);
+  cv::Rect at(static_cast<int>(std::lround(x - turned.cols / 2.0)),
+              static_cast<int>(std::lround(y - turned.rows / 2.0)), turned.cols, turned.rows);
   const cv::Rect clipped = at & cv::Rect(0, 0, image.cols, image.rows);
   if (clipped.empty()) return;
   turned(cv::Rect(clipped.x - at.x, clipped.y - at.y, clipped.width, clipped.height)).copyTo(image(clipped));
 }
 
-void DrawMarker(cv::Mat& image, MarkerShape shape, double x, double y, double r, const cv::Scalar& colour, bool filled) {
+void DrawMarker(cv::Mat& image, MarkerShape shape, double x, double y, double r, const cv::Scalar& colour,
+                bool filled) {
   const int thickness = filled ? cv::FILLED : 2;
   switch (shape) {
-    case MarkerShape::kNone: return;
+    case MarkerShape::kNone:
+      return;
     case MarkerShape::kCircle:
       cv::circle(image, Fixed(x, y), static_cast<int>(std::lround(r * kOne)), colour, thickness, cv::LINE_AA, kShift);
       return;
@@ -333,8 +336,8 @@ void DrawMarkerBlended(cv::Mat& image, MarkerShape shape, double x, double y, do
     return;
   }
   const int reach = static_cast<int>(std::ceil(r * 1.3)) + 3;
-  const cv::Rect box = cv::Rect(static_cast<int>(std::floor(x)) - reach, static_cast<int>(std::floor(y)) - reach, 2 * reach + 2,
-                                2 * reach + 2) &
+  const cv::Rect box = cv::Rect(static_cast<int>(std::floor(x)) - reach, static_cast<int>(std::floor(y)) - reach,
+                                2 * reach + 2, 2 * reach + 2) &
                        cv::Rect(0, 0, image.cols, image.rows);
   if (box.empty()) return;
   cv::Mat roi = image(box);
@@ -419,12 +422,15 @@ void EqualAspect(ResolvedAxis& x, ResolvedAxis& y, const Rect2& plot) {
 // The sample (line, error bar, marker) and the name of a series, starting at x, centred on cy.
 void DrawLegendEntry(cv::Mat& image, const ChartSeries& s, double sx, double cy) {
   const int sample = 30, pad = 8;
-  if (s.line) cv::line(image, Fixed(sx, cy), Fixed(sx + sample, cy), Bgr(s.colour), std::max(1, static_cast<int>(std::lround(s.line_width))), cv::LINE_AA, kShift);
+  if (s.line)
+    cv::line(image, Fixed(sx, cy), Fixed(sx + sample, cy), Bgr(s.colour),
+             std::max(1, static_cast<int>(std::lround(s.line_width))), cv::LINE_AA, kShift);
   if (!s.y_low.empty()) {
-    cv::line(image, Fixed(sx + sample / 2.0, cy - 7), Fixed(sx + sample / 2.0, cy + 7), Bgr(s.colour), 1, cv::LINE_AA, kShift);
+    cv::line(image, Fixed(sx + sample / 2.0, cy - 7), Fixed(sx + sample / 2.0, cy + 7), Bgr(s.colour), 1, cv::LINE_AA,
+             kShift);
   }
-  DrawMarkerBlended(image, s.marker, sx + sample / 2.0, cy, std::clamp(s.marker_radius, 3.0, 6.0), Bgr(s.colour), s.filled,
-                    std::max(s.opacity, 0.6));
+  DrawMarkerBlended(image, s.marker, sx + sample / 2.0, cy, std::clamp(s.marker_radius, 3.0, 6.0), Bgr(s.colour),
+                    s.filled, std::max(s.opacity, 0.6));
   DrawText(image, s.name, sx + sample + pad, cy, kLegendStyle, HAlign::kLeft, VAlign::kMiddle);
 }
 
@@ -448,7 +454,8 @@ void DrawLegend(cv::Mat& image, const ChartPanel& panel, const Rect2& plot, cons
   LegendCorner corner = panel.legend;
   if (corner == LegendCorner::kBest) {
     size_t fewest = std::numeric_limits<size_t>::max();
-    for (const LegendCorner c : {LegendCorner::kTopRight, LegendCorner::kTopLeft, LegendCorner::kBottomRight, LegendCorner::kBottomLeft}) {
+    for (const LegendCorner c :
+         {LegendCorner::kTopRight, LegendCorner::kTopLeft, LegendCorner::kBottomRight, LegendCorner::kBottomLeft}) {
       const cv::Rect2d r = place(c);
       const size_t covered = static_cast<size_t>(
           std::count_if(occupied.begin(), occupied.end(), [&](const cv::Point2d& p) { return r.contains(p); }));
@@ -491,7 +498,8 @@ void DrawPanel(cv::Mat& image, const ChartPanel& panel, const Rect2& cell, bool 
   const std::string note = WrapText(panel.note, kNoteStyle, cell.right - cell.left - 20);
   const int note_h = note.empty() ? 0 : TextSize(note, kNoteStyle).height;
   int x_tick_lines = 1;
-  for (const std::string& label : panel.x.tick_labels) x_tick_lines = std::max(x_tick_lines, static_cast<int>(Lines(label).size()));
+  for (const std::string& label : panel.x.tick_labels)
+    x_tick_lines = std::max(x_tick_lines, static_cast<int>(Lines(label).size()));
   const int x_label_h = panel.x.label.empty() ? 0 : LineHeight(kAxisLabelStyle) + 4;
   const int y_label_w = panel.y.label.empty() ? 0 : LineHeight(kAxisLabelStyle) + 6;
   Rect2 plot;
@@ -518,8 +526,12 @@ void DrawPanel(cv::Mat& image, const ChartPanel& panel, const Rect2& cell, bool 
   const auto py = [&](double v) { return MapToPixel(v, y.range, y.scale, plot.bottom, plot.top); };
 
   // Titles.
-  if (!panel.title.empty()) DrawText(image, panel.title, (plot.left + plot.right) / 2, cell.top + 2, kPanelTitleStyle, HAlign::kCentre, VAlign::kTop);
-  if (!note.empty()) DrawText(image, note, (plot.left + plot.right) / 2, cell.top + title_h + 2, kNoteStyle, HAlign::kCentre, VAlign::kTop);
+  if (!panel.title.empty())
+    DrawText(image, panel.title, (plot.left + plot.right) / 2, cell.top + 2, kPanelTitleStyle, HAlign::kCentre,
+             VAlign::kTop);
+  if (!note.empty())
+    DrawText(image, note, (plot.left + plot.right) / 2, cell.top + title_h + 2, kNoteStyle, HAlign::kCentre,
+             VAlign::kTop);
 
   // Grid.
   const auto minor_log = [&](const ResolvedAxis& axis, auto draw) {
@@ -533,10 +545,16 @@ void DrawPanel(cv::Mat& image, const ChartPanel& panel, const Rect2& cell, bool 
       }
     }
   };
-  minor_log(y, [&](double v) { cv::line(image, Fixed(plot.left, py(v)), Fixed(plot.right, py(v)), kMinorGridColour, 1, cv::LINE_AA, kShift); });
-  minor_log(x, [&](double v) { cv::line(image, Fixed(px(v), plot.top), Fixed(px(v), plot.bottom), kMinorGridColour, 1, cv::LINE_AA, kShift); });
-  for (const double v : y.ticks.values) cv::line(image, Fixed(plot.left, py(v)), Fixed(plot.right, py(v)), kGridColour, 1, cv::LINE_AA, kShift);
-  for (const double v : x.ticks.values) cv::line(image, Fixed(px(v), plot.top), Fixed(px(v), plot.bottom), kGridColour, 1, cv::LINE_AA, kShift);
+  minor_log(y, [&](double v) {
+    cv::line(image, Fixed(plot.left, py(v)), Fixed(plot.right, py(v)), kMinorGridColour, 1, cv::LINE_AA, kShift);
+  });
+  minor_log(x, [&](double v) {
+    cv::line(image, Fixed(px(v), plot.top), Fixed(px(v), plot.bottom), kMinorGridColour, 1, cv::LINE_AA, kShift);
+  });
+  for (const double v : y.ticks.values)
+    cv::line(image, Fixed(plot.left, py(v)), Fixed(plot.right, py(v)), kGridColour, 1, cv::LINE_AA, kShift);
+  for (const double v : x.ticks.values)
+    cv::line(image, Fixed(px(v), plot.top), Fixed(px(v), plot.bottom), kGridColour, 1, cv::LINE_AA, kShift);
 
   // Data, clipped to the plot area by drawing into its sub-image.
   const cv::Rect plot_rect(static_cast<int>(std::floor(plot.left)), static_cast<int>(std::floor(plot.top)),
@@ -547,7 +565,8 @@ void DrawPanel(cv::Mat& image, const ChartPanel& panel, const Rect2& cell, bool 
   std::vector<cv::Point2d> occupied;  // image pixels with data, for the legend's placement
   const auto occupy_segment = [&](double x0, double y0, double x1, double y1) {
     const int steps = std::clamp(static_cast<int>(std::hypot(x1 - x0, y1 - y0) / 4.0), 1, 2000);
-    for (int k = 0; k <= steps; ++k) occupied.emplace_back(ox + x0 + (x1 - x0) * k / steps, oy + y0 + (y1 - y0) * k / steps);
+    for (int k = 0; k <= steps; ++k)
+      occupied.emplace_back(ox + x0 + (x1 - x0) * k / steps, oy + y0 + (y1 - y0) * k / steps);
   };
   for (const ChartBox& b : panel.boxes) {
     const double l = px(b.x - b.width / 2) - ox, r = px(b.x + b.width / 2) - ox, c = px(b.x) - ox;
@@ -612,7 +631,8 @@ void DrawPanel(cv::Mat& image, const ChartPanel& panel, const Rect2& cell, bool 
   }
 
   // Frame, ticks, labels.
-  cv::rectangle(image, Fixed(plot.left, plot.top), Fixed(plot.right, plot.bottom), kFrameColour, 1, cv::LINE_AA, kShift);
+  cv::rectangle(image, Fixed(plot.left, plot.top), Fixed(plot.right, plot.bottom), kFrameColour, 1, cv::LINE_AA,
+                kShift);
   for (size_t i = 0; i < y.ticks.values.size(); ++i) {
     const double v = py(y.ticks.values[i]);
     cv::line(image, Fixed(plot.left - 4, v), Fixed(plot.left, v), kFrameColour, 1, cv::LINE_AA, kShift);
@@ -624,7 +644,8 @@ void DrawPanel(cv::Mat& image, const ChartPanel& panel, const Rect2& cell, bool 
     DrawText(image, x.ticks.labels[i], v, plot.bottom + 6, kTickStyle, HAlign::kCentre, VAlign::kTop);
   }
   if (!panel.x.label.empty()) {
-    DrawText(image, panel.x.label, (plot.left + plot.right) / 2, cell.bottom - 4, kAxisLabelStyle, HAlign::kCentre, VAlign::kBottom);
+    DrawText(image, panel.x.label, (plot.left + plot.right) / 2, cell.bottom - 4, kAxisLabelStyle, HAlign::kCentre,
+             VAlign::kBottom);
   }
   if (!panel.y.label.empty()) {
     DrawTextVertical(image, panel.y.label, cell.left + y_label_w / 2.0, (plot.top + plot.bottom) / 2, kAxisLabelStyle);

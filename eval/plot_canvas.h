@@ -99,7 +99,7 @@ enum class LegendCorner { kBest, kTopRight, kTopLeft, kBottomRight, kBottomLeft,
 struct ChartPanel {
   std::string title;
   ChartAxis x, y;
-  bool equal_aspect = false;  // the same metres per pixel on both axes (maps, top views)
+  bool equal_aspect = false;        // the same metres per pixel on both axes (maps, top views)
   std::vector<ChartBox> boxes;      // under the series
   std::vector<ChartSeries> series;  // in order, later on top
   LegendCorner legend = LegendCorner::kBest;

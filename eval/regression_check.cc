@@ -11,7 +11,9 @@
 namespace yardstick {
 namespace {
 
-bool HigherIsBetter(const std::string& key) { return key.size() >= 8 && key.compare(key.size() - 8, 8, "/located") == 0; }
+bool HigherIsBetter(const std::string& key) {
+  return key.size() >= 8 && key.compare(key.size() - 8, 8, "/located") == 0;
+}
 
 }  // namespace
 
@@ -26,9 +28,11 @@ std::vector<std::pair<std::string, double>> AblationFigures(const Json& ablation
   }
   std::vector<std::pair<std::string, double>> figures;
   for (const Json& cell : ablation["cells"]) {
-    const std::string prefix = cell.value("variant", "?") + "/" + cell.value("keypoints", "?") + "/" + cell.value("pnp", "?");
+    const std::string prefix =
+        cell.value("variant", "?") + "/" + cell.value("keypoints", "?") + "/" + cell.value("pnp", "?");
     for (const char* figure : {"mean_m", "sd_m", "median_m", "located"}) {
-      if (cell.contains(figure) && cell[figure].is_number()) figures.emplace_back(prefix + "/" + figure, cell[figure].get<double>());
+      if (cell.contains(figure) && cell[figure].is_number())
+        figures.emplace_back(prefix + "/" + figure, cell[figure].get<double>());
     }
   }
   // Beyond-the-paper rows (docs/best-estimator.md), when the report has them.
@@ -36,7 +40,8 @@ std::vector<std::pair<std::string, double>> AblationFigures(const Json& ablation
     for (const Json& row : ablation["beyond_paper"]) {
       const std::string prefix = "beyond/" + row.value("key", "?");
       for (const char* figure : {"mean_m", "sd_m", "median_m", "located"}) {
-        if (row.contains(figure) && row[figure].is_number()) figures.emplace_back(prefix + "/" + figure, row[figure].get<double>());
+        if (row.contains(figure) && row[figure].is_number())
+          figures.emplace_back(prefix + "/" + figure, row[figure].get<double>());
       }
     }
   }
@@ -53,7 +58,8 @@ std::vector<FigureCheck> CompareWithBaseline(const Json& ablation, const Json& b
   for (const auto& [key, entry] : baseline["figures"].items()) {
     if (!entry.is_object() || !entry.contains("value") || !entry["value"].is_number() || !entry.contains("tolerance") ||
         !entry["tolerance"].is_number() || entry["tolerance"].get<double>() < 0) {
-      throw InputError("baseline '" + name + "': figures." + key + " needs a number 'value' and a non-negative 'tolerance'");
+      throw InputError("baseline '" + name + "': figures." + key +
+                       " needs a number 'value' and a non-negative 'tolerance'");
     }
     FigureCheck check;
     check.key = key;
@@ -72,7 +78,8 @@ Json MakeBaseline(const Json& ablation, const Json& previous) {
   Json figures = Json::object();
   for (const auto& [key, value] : AblationFigures(ablation)) {
     double tolerance = HigherIsBetter(key) ? 2.0 : std::max(0.02, 0.25 * std::abs(value));
-    if (previous.contains("figures") && previous["figures"].contains(key) && previous["figures"][key].contains("tolerance")) {
+    if (previous.contains("figures") && previous["figures"].contains(key) &&
+        previous["figures"][key].contains("tolerance")) {
       tolerance = previous["figures"][key]["tolerance"].get<double>();
     }
     figures[key] = {{"value", value}, {"tolerance", tolerance}};
@@ -83,14 +90,16 @@ Json MakeBaseline(const Json& ablation, const Json& previous) {
 std::string FormatChecks(const std::vector<FigureCheck>& checks) {
   std::ostringstream out;
   char line[256];
-  std::snprintf(line, sizeof(line), "%-44s %10s %10s %10s %10s  %s\n", "figure", "baseline", "tolerance", "current", "change", "verdict");
+  std::snprintf(line, sizeof(line), "%-44s %10s %10s %10s %10s  %s\n", "figure", "baseline", "tolerance", "current",
+                "change", "verdict");
   out << line;
   for (const FigureCheck& c : checks) {
     if (!c.present) {
-      std::snprintf(line, sizeof(line), "%-44s %10.4f %10.4f %10s %10s  REGRESSED (missing)\n", c.key.c_str(), c.baseline, c.tolerance, "-", "-");
+      std::snprintf(line, sizeof(line), "%-44s %10.4f %10.4f %10s %10s  REGRESSED (missing)\n", c.key.c_str(),
+                    c.baseline, c.tolerance, "-", "-");
     } else {
-      std::snprintf(line, sizeof(line), "%-44s %10.4f %10.4f %10.4f %+10.4f  %s\n", c.key.c_str(), c.baseline, c.tolerance,
-                    c.current, c.current - c.baseline, c.regressed() ? "REGRESSED" : "ok");
+      std::snprintf(line, sizeof(line), "%-44s %10.4f %10.4f %10.4f %+10.4f  %s\n", c.key.c_str(), c.baseline,
+                    c.tolerance, c.current, c.current - c.baseline, c.regressed() ? "REGRESSED" : "ok");
     }
     out << line;
   }

@@ -24,7 +24,8 @@ std::vector<std::pair<std::string, double>> AblationFigures(const Json& ablation
 
 // Compares the report's figures with a baseline file's. Throws InputError when the baseline
 // is malformed (naming the field).
-std::vector<FigureCheck> CompareWithBaseline(const Json& ablation, const Json& baseline, const std::string& baseline_name);
+std::vector<FigureCheck> CompareWithBaseline(const Json& ablation, const Json& baseline,
+                                             const std::string& baseline_name);
 
 // A baseline of the report's current figures; tolerances kept from `previous` where it has the
 // key, else 0.02 m or 25% of the value for errors, 2 codes for located counts.

@@ -8,7 +8,7 @@
 #include <set>
 #include <tuple>
 
-#include "estimator/dbscan.h"
+#include "estimator/position/dbscan.h"
 #include "estimator/position_estimator.h"
 #include "eval/pair_errors.h"
 #include "eval/plot_canvas.h"
@@ -29,11 +29,16 @@ std::string Format(const char* format, double v) {
 
 std::string SolverName(PnpMethod pnp) {
   switch (pnp) {
-    case PnpMethod::kEpnp: return "EPnP";
-    case PnpMethod::kIppe: return "IPPE";
-    case PnpMethod::kIppeSquare: return "IPPE_SQUARE";
-    case PnpMethod::kSqpnp: return "SQPnP";
-    case PnpMethod::kIterative: return "iterative";
+    case PnpMethod::kEpnp:
+      return "EPnP";
+    case PnpMethod::kIppe:
+      return "IPPE";
+    case PnpMethod::kIppeSquare:
+      return "IPPE_SQUARE";
+    case PnpMethod::kSqpnp:
+      return "SQPnP";
+    case PnpMethod::kIterative:
+      return "iterative";
   }
   return "?";
 }
@@ -90,7 +95,8 @@ std::string ParameterLabel(const std::string& path) {
 std::string SafeName(const std::string& text) {
   std::string out;
   for (const char c : text) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' || c == '-' || c == '_';
+    const bool ok =
+        (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' || c == '-' || c == '_';
     out += ok ? c : '_';
   }
   if (out.empty() || out == "." || out == "..") out = "_" + out;
@@ -112,9 +118,10 @@ std::vector<uint8_t> AblationErrorsPlot(const std::vector<AblationCell>& cells) 
   std::set<std::string> runs;
   for (const AblationCell& cell : cells) runs.insert(cell.per_code_run.begin(), cell.per_code_run.end());
   const int codes = cells.empty() ? 0 : cells.front().codes;
-  chart.subtitle = std::to_string(codes) + " inventory codes, " + std::to_string(runs.size()) +
-                   (runs.size() == 1 ? " run" : " runs") +
-                   "; a point per located code; box: quartiles, whiskers 1.5 IQR. Paper: Yoon et al. 2023, Table 2 (EPnP).";
+  chart.subtitle =
+      std::to_string(codes) + " inventory codes, " + std::to_string(runs.size()) +
+      (runs.size() == 1 ? " run" : " runs") +
+      "; a point per located code; box: quartiles, whiskers 1.5 IQR. Paper: Yoon et al. 2023, Table 2 (EPnP).";
   chart.height = solvers.size() > 2 ? 460 * static_cast<int>((solvers.size() + 1) / 2) + 80 : 800;
   chart.columns = std::min<int>(2, static_cast<int>(std::max<size_t>(1, solvers.size())));
   chart.shared_legend = true;
@@ -205,8 +212,9 @@ std::vector<uint8_t> PairsSinVsErrorPlot(const std::vector<AblationRun>& runs, c
                                          int max_points) {
   Chart chart;
   chart.title = "Pair error against sin of the pair angle (the paper's Fig. 13 view)";
-  chart.subtitle = "Proposed, data-zone keypoints: every pair of rays a located code's triangulation averages; "
-                   "error = distance of the pair midpoint from the code's true centre.";
+  chart.subtitle =
+      "Proposed, data-zone keypoints: every pair of rays a located code's triangulation averages; "
+      "error = distance of the pair midpoint from the code's true centre.";
   const int n_solvers = static_cast<int>(options.pnp.size());
   chart.columns = std::min(n_solvers, 3);
   chart.shared_legend = true;
@@ -310,7 +318,8 @@ std::vector<uint8_t> TrajectoryPlot(const AblationRun& run, const std::vector<Tu
   chart.title = "Drone trajectory from the ground code against ground truth: " + RunName(run.run_dir);
   chart.subtitle = truth.empty() ? "Data-zone keypoints. No groundtruth.txt in the run folder."
                                  : "Data-zone keypoints. DBSCAN noise: frames labelled noise for at least one "
-                                   "inventory code (Proposed, eps " + Format("%.2f", options.dbscan_eps) + " m, minPts " +
+                                   "inventory code (Proposed, eps " +
+                                       Format("%.2f", options.dbscan_eps) + " m, minPts " +
                                        std::to_string(options.dbscan_min_pts) + ")";
   const int n_solvers = static_cast<int>(options.pnp.size());
   chart.columns = 3;
@@ -392,15 +401,16 @@ std::vector<uint8_t> TrajectoryPlot(const AblationRun& run, const std::vector<Tu
     const double z_margin = std::max(0.25, 0.3 * (rz.hi - rz.lo));
     int off_scale = 0;
     for (size_t i = 0; i < ex.size(); ++i) {
-      const bool inside = ex[i] >= rx.lo - margin && ex[i] <= rx.hi + margin && ey[i] >= ry.lo - margin &&
-                          ey[i] <= ry.hi + margin;
+      const bool inside =
+          ex[i] >= rx.lo - margin && ex[i] <= rx.hi + margin && ey[i] >= ry.lo - margin && ey[i] <= ry.hi + margin;
       off_scale += !inside;
     }
     const std::string solver = SolverName(options.pnp[p]);
     ChartPanel top;
     top.title = solver + ": top view";
     top.note = std::to_string(posed) + " of " + std::to_string(run.frames.size()) + " frames posed, " +
-               std::to_string(noise) + " noise" + (off_scale ? ", " + std::to_string(off_scale) + " off scale (hollow, on the edge)" : "");
+               std::to_string(noise) + " noise" +
+               (off_scale ? ", " + std::to_string(off_scale) + " off scale (hollow, on the edge)" : "");
     top.x.label = "x (m)";
     top.y.label = "y (m)";
     top.x.min = rx.lo - margin;
@@ -430,7 +440,8 @@ std::vector<uint8_t> TrajectoryPlot(const AblationRun& run, const std::vector<Tu
   return RenderChartPng(chart);
 }
 
-std::vector<ReportPlot> AblationPlots(const std::vector<AblationRun>& runs, const std::vector<std::vector<TumPose>>& truths,
+std::vector<ReportPlot> AblationPlots(const std::vector<AblationRun>& runs,
+                                      const std::vector<std::vector<TumPose>>& truths,
                                       const std::vector<AblationCell>& cells, const AblationOptions& options) {
   std::vector<ReportPlot> plots;
   plots.push_back({"errors.png", AblationErrorsPlot(cells)});
@@ -487,9 +498,12 @@ std::vector<ReportPlot> SweepPlots(const MergedSweep& merged) {
       numeric = numeric && !v.empty() && end && *end == '\0' && std::isfinite(d);
       number[v] = d;
     }
-    if (numeric) std::sort(values.begin(), values.end(), [&](const std::string& a, const std::string& b) { return number[a] < number[b]; });
+    if (numeric)
+      std::sort(values.begin(), values.end(),
+                [&](const std::string& a, const std::string& b) { return number[a] < number[b]; });
     std::vector<double> positions;
-    for (size_t i = 0; i < values.size(); ++i) positions.push_back(numeric ? number[values[i]] : static_cast<double>(i));
+    for (size_t i = 0; i < values.size(); ++i)
+      positions.push_back(numeric ? number[values[i]] : static_cast<double>(i));
     const double span = positions.size() > 1 ? positions.back() - positions.front() : 1.0;
     const double dodge = numeric ? 0.012 * span : 0.06;
 

@@ -39,7 +39,8 @@ std::vector<uint8_t> TrajectoryPlot(const AblationRun& run, const std::vector<Tu
 
 // All plots of `eval ablation`: errors.png, pairs_sin_vs_error.png and trajectory.png, or one
 // trajectory_<run folder name>.png per run when there are several. `truths[i]` belongs to runs[i].
-std::vector<ReportPlot> AblationPlots(const std::vector<AblationRun>& runs, const std::vector<std::vector<TumPose>>& truths,
+std::vector<ReportPlot> AblationPlots(const std::vector<AblationRun>& runs,
+                                      const std::vector<std::vector<TumPose>>& truths,
                                       const std::vector<AblationCell>& cells, const AblationOptions& options);
 
 // `sweep merge`: plot_<parameter>.png per swept parameter (characters other than letters,

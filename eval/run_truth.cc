@@ -28,7 +28,8 @@ std::vector<TruthMarker> ReadRunTruth(const fs::path& run_dir) {
     TruthMarker marker;
     marker.id = m["id"].get<std::string>();
     const std::string kind = m["kind"].get<std::string>();
-    if (kind != "ground" && kind != "inventory") throw InputError(where + ": kind = '" + kind + "' must be ground or inventory");
+    if (kind != "ground" && kind != "inventory")
+      throw InputError(where + ": kind = '" + kind + "' must be ground or inventory");
     marker.ground = kind == "ground";
     marker.payload = m["payload"].get<std::string>();
     marker.side_m = m["side"].get<double>();

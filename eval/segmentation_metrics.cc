@@ -15,7 +15,7 @@
 
 #include "core/error.h"
 #include "core/progress.h"
-#include "estimator/front_half.h"
+#include "detector/front_half.h"
 
 namespace fs = std::filesystem;
 
@@ -38,8 +38,9 @@ MaskOverlap CompareMasks(const cv::Mat& predicted, const cv::Mat& truth) {
   overlap.truth = cv::countNonZero(t);
   overlap.intersection = cv::countNonZero(p & t);
   overlap.union_pixels = overlap.predicted + overlap.truth - overlap.intersection;
-  overlap.iou = overlap.union_pixels == 0 ? 1.0
-                                          : static_cast<double>(overlap.intersection) / static_cast<double>(overlap.union_pixels);
+  overlap.iou = overlap.union_pixels == 0
+                    ? 1.0
+                    : static_cast<double>(overlap.intersection) / static_cast<double>(overlap.union_pixels);
   return overlap;
 }
 
@@ -119,9 +120,10 @@ std::string SegmentationMarkdown(const SegmentationSummary& s, const Segmentatio
         Format("%.4f", s.pooled_iou) + ".\n";
   if (run) {
     md += "- Decoding rate: codes wholly in the frame with a shortest projected edge >= " +
-          Format("%.0f", info.min_side_px) + " px (a readable size), counted once per frame; over every code in view (any size, " +
-          "partly outside or occluded included): " +
-          Percent(s.decoding_rate_in_view) + " (" + Thousands(s.decoded_in_view) + " / " + Thousands(s.codes_in_view) + ").\n";
+          Format("%.0f", info.min_side_px) +
+          " px (a readable size), counted once per frame; over every code in view (any size, " +
+          "partly outside or occluded included): " + Percent(s.decoding_rate_in_view) + " (" +
+          Thousands(s.decoded_in_view) + " / " + Thousands(s.codes_in_view) + ").\n";
   } else {
     md += "- Decoding rate: annotated codes whose payload the front half (segment -> quads -> decode) returns.\n";
   }
@@ -150,7 +152,8 @@ Json SegmentationJson(const SegmentationSummary& s, const SegmentationReportInfo
   Json decoding = {{"codes", s.codes}, {"decoded", s.decoded}, {"rate", s.decoding_rate}};
   if (info.source_kind == "run") {
     decoding["min_side_px"] = info.min_side_px;
-    decoding["in_view"] = {{"codes", s.codes_in_view}, {"decoded", s.decoded_in_view}, {"rate", s.decoding_rate_in_view}};
+    decoding["in_view"] = {
+        {"codes", s.codes_in_view}, {"decoded", s.decoded_in_view}, {"rate", s.decoding_rate_in_view}};
   }
   decoding["spurious"] = s.spurious;
   return {{"source", {{"kind", info.source_kind}, {"path", info.source}, {"stride", info.stride}}},
@@ -158,7 +161,11 @@ Json SegmentationJson(const SegmentationSummary& s, const SegmentationReportInfo
           {"images", s.images},
           {"iou", {{"mean", s.mean_iou}, {"pooled", s.pooled_iou}}},
           {"decoding", decoding},
-          {"paper", {{"model", "U-Net++ / Xception"}, {"iou", kPaperIou}, {"decoding_rate", kPaperDecodingRate}, {"codes", kPaperCodes}}},
+          {"paper",
+           {{"model", "U-Net++ / Xception"},
+            {"iou", kPaperIou},
+            {"decoding_rate", kPaperDecodingRate},
+            {"codes", kPaperCodes}}},
           {"per_image", per_image}};
 }
 
@@ -202,7 +209,8 @@ cv::Mat ReadImage(const fs::path& path) {
 cv::Mat ReadMask(const fs::path& path) {
   cv::Mat mask = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
   if (mask.empty()) throw InputError("cannot read mask '" + path.string() + "'");
-  if (mask.channels() != 1) throw InputError("mask '" + path.string() + "': expected one channel, found " + std::to_string(mask.channels()));
+  if (mask.channels() != 1)
+    throw InputError("mask '" + path.string() + "': expected one channel, found " + std::to_string(mask.channels()));
   return mask;
 }
 
@@ -212,8 +220,9 @@ ImageSegmentation EvaluateItem(const Item& item, const Segmenter& segmenter) {
   frame.image = ReadImage(item.image);
   const cv::Mat truth = ReadMask(item.mask);
   if (truth.size() != frame.image.size()) {
-    throw InputError("mask '" + item.mask.string() + "' is " + std::to_string(truth.cols) + "x" + std::to_string(truth.rows) +
-                     " but its image is " + std::to_string(frame.image.cols) + "x" + std::to_string(frame.image.rows));
+    throw InputError("mask '" + item.mask.string() + "' is " + std::to_string(truth.cols) + "x" +
+                     std::to_string(truth.rows) + " but its image is " + std::to_string(frame.image.cols) + "x" +
+                     std::to_string(frame.image.rows));
   }
   cv::Mat predicted = segmenter.Segment(frame);
   if (predicted.size() != truth.size() || predicted.channels() != 1) {
@@ -313,7 +322,8 @@ std::vector<ImageSegmentation> EvaluateDatasetSegmentation(const fs::path& split
     const Json& id = Field(images[i], "id", annotations_path, where);
     const Json& file_name = Field(images[i], "file_name", annotations_path, where);
     if (!id.is_number_integer() || !file_name.is_string()) {
-      throw InputError("'" + annotations_path.string() + "': " + where + " needs an integer 'id' and a string 'file_name'");
+      throw InputError("'" + annotations_path.string() + "': " + where +
+                       " needs an integer 'id' and a string 'file_name'");
     }
     const std::string base = fs::path(file_name.get<std::string>()).filename().string();
     Item item;
@@ -326,7 +336,8 @@ std::vector<ImageSegmentation> EvaluateDatasetSegmentation(const fs::path& split
       item.index = static_cast<int>(i);  // the oracle segmenter needs NNNNNN names
     }
     if (!by_id.emplace(id.get<int64_t>(), all.size()).second) {
-      throw InputError("'" + annotations_path.string() + "': " + where + ".id = " + std::to_string(id.get<int64_t>()) + " is repeated");
+      throw InputError("'" + annotations_path.string() + "': " + where + ".id = " + std::to_string(id.get<int64_t>()) +
+                       " is repeated");
     }
     all.push_back(std::move(item));
   }
@@ -335,12 +346,13 @@ std::vector<ImageSegmentation> EvaluateDatasetSegmentation(const fs::path& split
     const Json& image_id = Field(annotations[a], "image_id", annotations_path, where);
     const Json& payload = Field(annotations[a], "payload", annotations_path, where);
     if (!image_id.is_number_integer() || !payload.is_string()) {
-      throw InputError("'" + annotations_path.string() + "': " + where + " needs an integer 'image_id' and a string 'payload'");
+      throw InputError("'" + annotations_path.string() + "': " + where +
+                       " needs an integer 'image_id' and a string 'payload'");
     }
     auto it = by_id.find(image_id.get<int64_t>());
     if (it == by_id.end()) {
-      throw InputError("'" + annotations_path.string() + "': " + where + ".image_id = " +
-                       std::to_string(image_id.get<int64_t>()) + " names no image");
+      throw InputError("'" + annotations_path.string() + "': " + where +
+                       ".image_id = " + std::to_string(image_id.get<int64_t>()) + " names no image");
     }
     all[it->second].readable.push_back(payload.get<std::string>());
     all[it->second].in_view.push_back(payload.get<std::string>());
@@ -413,14 +425,17 @@ std::vector<ImageSegmentation> EvaluateRunSegmentation(const fs::path& run_dir, 
       const Json& in_image = Field(in_view[k], "in_image", frames_path, at);
       const Json& side_px = Field(in_view[k], "side_px", frames_path, at);
       if (!id.is_string() || !in_image.is_boolean() || !side_px.is_number()) {
-        throw InputError("'" + frames_path.string() + "' " + at + " needs a string 'id', a boolean 'in_image' and a number 'side_px'");
+        throw InputError("'" + frames_path.string() + "' " + at +
+                         " needs a string 'id', a boolean 'in_image' and a number 'side_px'");
       }
       auto payload = payload_of.find(id.get<std::string>());
       if (payload == payload_of.end()) {
-        throw InputError("'" + frames_path.string() + "' " + at + ".id = '" + id.get<std::string>() + "' is not in markers.json");
+        throw InputError("'" + frames_path.string() + "' " + at + ".id = '" + id.get<std::string>() +
+                         "' is not in markers.json");
       }
       item.in_view.push_back(payload->second);
-      if (in_image.get<bool>() && side_px.get<double>() >= options.min_side_px) item.readable.push_back(payload->second);
+      if (in_image.get<bool>() && side_px.get<double>() >= options.min_side_px)
+        item.readable.push_back(payload->second);
     }
     items.push_back(std::move(item));
   }

@@ -14,7 +14,7 @@
 #include <opencv2/core.hpp>
 
 #include "core/json_io.h"
-#include "estimator/segmenter.h"
+#include "detector/segmenter.h"
 
 namespace yardstick {
 
@@ -41,15 +41,15 @@ int CountDecoded(const std::vector<std::string>& truth, const std::vector<std::s
 
 // One image (dataset) or frame (run folder).
 struct ImageSegmentation {
-  int index = 0;       // image number / frame index
-  std::string name;    // file name relative to the dataset split or run folder
+  int index = 0;     // image number / frame index
+  std::string name;  // file name relative to the dataset split or run folder
   MaskOverlap overlap;
-  int codes = 0;       // ground-truth codes counted in the decoding rate
-  int decoded = 0;     // of those, decoded with the right payload
+  int codes = 0;            // ground-truth codes counted in the decoding rate
+  int decoded = 0;          // of those, decoded with the right payload
   int codes_in_view = 0;    // run folders: every code in frames.jsonl (any size); dataset: = codes
   int decoded_in_view = 0;  // of those, decoded
-  int spurious = 0;    // decoded payloads that match no ground-truth code of the image
-  int candidates = 0;  // QR areas the front half fitted (decoded or not)
+  int spurious = 0;         // decoded payloads that match no ground-truth code of the image
+  int candidates = 0;       // QR areas the front half fitted (decoded or not)
 };
 
 struct SegmentationSummary {

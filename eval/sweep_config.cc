@@ -68,7 +68,8 @@ SweepConfig LoadSweepConfig(const fs::path& path) {
     throw InputError(path.string() + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
   }
   if (!root.IsMap()) throw InputError(path.string() + ": a sweep file is a map of fields");
-  static const std::set<std::string> kKnown = {"name", "seed", "scene", "trials_per_cell", "scene_overrides", "grid", "estimator"};
+  static const std::set<std::string> kKnown = {"name", "seed",     "scene", "trials_per_cell", "scene_overrides",
+                                               "grid", "estimator"};
   for (const auto& entry : root) {
     const std::string key = entry.first.as<std::string>();
     if (!kKnown.count(key)) throw InputError(Where(path, entry.first) + ": unknown field '" + key + "'");
@@ -80,18 +81,21 @@ SweepConfig LoadSweepConfig(const fs::path& path) {
     config.seed = root["seed"] ? root["seed"].as<uint64_t>() : 0;
     if (!root["scene"]) throw InputError(path.string() + ": field 'scene' is missing");
     config.scene = root["scene"].as<std::string>();
-    if (config.scene.is_relative() && !fs::exists(config.scene)) config.scene = path.parent_path() / ".." / config.scene;
+    if (config.scene.is_relative() && !fs::exists(config.scene))
+      config.scene = path.parent_path() / ".." / config.scene;
     if (!fs::is_regular_file(config.scene, ec)) {
-      throw InputError(Where(path, root["scene"]) + ": scene = '" + root["scene"].as<std::string>() + "' does not exist");
+      throw InputError(Where(path, root["scene"]) + ": scene = '" + root["scene"].as<std::string>() +
+                       "' does not exist");
     }
     config.trials_per_cell = root["trials_per_cell"] ? root["trials_per_cell"].as<int>() : 1;
     if (config.trials_per_cell < 1) {
-      throw InputError(Where(path, root["trials_per_cell"]) + ": trials_per_cell = " + std::to_string(config.trials_per_cell) +
-                       " must be at least 1");
+      throw InputError(Where(path, root["trials_per_cell"]) +
+                       ": trials_per_cell = " + std::to_string(config.trials_per_cell) + " must be at least 1");
     }
     if (const YAML::Node overrides = root["scene_overrides"]) {
       for (const auto& entry : overrides) {
-        config.scene_overrides.emplace_back(entry.first.as<std::string>(), Strings(entry.second, path, "scene_overrides")[0]);
+        config.scene_overrides.emplace_back(entry.first.as<std::string>(),
+                                            Strings(entry.second, path, "scene_overrides")[0]);
       }
     }
     const YAML::Node grid = root["grid"];
@@ -111,17 +115,21 @@ SweepConfig LoadSweepConfig(const fs::path& path) {
           config.segmenter = entry.second.as<std::string>();
         } else if (key == "keypoints") {
           config.keypoints.clear();
-          for (const std::string& v : Strings(entry.second, path, "estimator.keypoints")) config.keypoints.push_back(ParseKeypointSet(v));
+          for (const std::string& v : Strings(entry.second, path, "estimator.keypoints"))
+            config.keypoints.push_back(ParseKeypointSet(v));
         } else if (key == "pnp") {
           config.pnp.clear();
-          for (const std::string& v : Strings(entry.second, path, "estimator.pnp")) config.pnp.push_back(ParsePnpMethod(v));
+          for (const std::string& v : Strings(entry.second, path, "estimator.pnp"))
+            config.pnp.push_back(ParsePnpMethod(v));
         } else if (key == "methods") {
           config.methods.clear();
           for (const std::string& v : Strings(entry.second, path, "estimator.methods")) {
             if (v != "paper" && v != "best") {
-              throw InputError(Where(path, entry.first) + ": estimator.methods value '" + v + "' is not one of paper, best");
+              throw InputError(Where(path, entry.first) + ": estimator.methods value '" + v +
+                               "' is not one of paper, best");
             }
-            if (std::find(config.methods.begin(), config.methods.end(), v) == config.methods.end()) config.methods.push_back(v);
+            if (std::find(config.methods.begin(), config.methods.end(), v) == config.methods.end())
+              config.methods.push_back(v);
           }
         } else {
           throw InputError(Where(path, entry.first) + ": unknown field 'estimator." + key + "'");

@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "estimator/pnp.h"
+#include "estimator/pose/pnp.h"
 
 namespace yardstick {
 

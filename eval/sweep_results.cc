@@ -66,11 +66,13 @@ MergedSweep MergeSweepRows(std::vector<Json> rows) {
     const Key k = key(r);
     const int t = std::get<0>(k);
     if (r.at("trials_total").get<int>() != trials) {
-      throw InputError("sweep merge: trial " + std::to_string(t) + " says the sweep has " + r.at("trials_total").dump() +
-                       " trials, other rows " + std::to_string(trials) + " (shards of different sweeps?)");
+      throw InputError("sweep merge: trial " + std::to_string(t) + " says the sweep has " +
+                       r.at("trials_total").dump() + " trials, other rows " + std::to_string(trials) +
+                       " (shards of different sweeps?)");
     }
     if (t < 0 || t >= trials) {
-      throw InputError("sweep merge: trial " + std::to_string(t) + " is outside the sweep's " + std::to_string(trials) + " trials");
+      throw InputError("sweep merge: trial " + std::to_string(t) + " is outside the sweep's " + std::to_string(trials) +
+                       " trials");
     }
     if (!seen.insert(k).second) {
       throw InputError("sweep merge: trial " + std::to_string(t) + " (" + Describe(std::get<1>(k)) +
@@ -81,8 +83,8 @@ MergedSweep MergeSweepRows(std::vector<Json> rows) {
   for (const auto& [setting, present] : trials_of) {
     for (int t = 0; t < trials; ++t) {
       if (!present.count(t)) {
-        throw InputError("sweep merge: trial " + std::to_string(t) + " of " + std::to_string(trials) + " is missing for " +
-                         Describe(setting) + " (run its shard, then merge again)");
+        throw InputError("sweep merge: trial " + std::to_string(t) + " of " + std::to_string(trials) +
+                         " is missing for " + Describe(setting) + " (run its shard, then merge again)");
       }
     }
   }
@@ -136,11 +138,13 @@ MergedSweep MergeSweepRows(std::vector<Json> rows) {
       cell["with_covariance"] = with_covariance;
       cell["inside_95"] = inside_95;
       // null, not 0, when no located code carried a covariance: there is no share to report.
-      cell["coverage_95"] = with_covariance > 0 ? Json(static_cast<double>(inside_95) / with_covariance) : Json(nullptr);
+      cell["coverage_95"] =
+          with_covariance > 0 ? Json(static_cast<double>(inside_95) / with_covariance) : Json(nullptr);
     }
     summary.push_back(std::move(cell));
   }
-  return {std::move(rows), {{"format", "yardstick-sweep-summary"}, {"version", 2}, {"trials", trials}, {"cells", summary}}};
+  return {std::move(rows),
+          {{"format", "yardstick-sweep-summary"}, {"version", 2}, {"trials", trials}, {"cells", summary}}};
 }
 
 }  // namespace yardstick

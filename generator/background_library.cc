@@ -137,7 +137,11 @@ cv::Mat BackgroundLibrary::Sample(Rng& rng, int size) const {
              ratio > 1.5 ? cv::INTER_AREA : cv::INTER_LINEAR);
   if (rng.Bernoulli(0.5)) cv::flip(out, out, 1);
   const int turns = static_cast<int>(rng.UniformInt(0, 3));
-  if (turns > 0) cv::rotate(out, out, turns == 1 ? cv::ROTATE_90_CLOCKWISE : turns == 2 ? cv::ROTATE_180 : cv::ROTATE_90_COUNTERCLOCKWISE);
+  if (turns > 0)
+    cv::rotate(out, out,
+               turns == 1   ? cv::ROTATE_90_CLOCKWISE
+               : turns == 2 ? cv::ROTATE_180
+                            : cv::ROTATE_90_COUNTERCLOCKWISE);
   ColourJitter(out, rng);
   return out;
 }
@@ -148,7 +152,8 @@ cv::Mat ProceduralBackground(Rng& rng, int size) {
   double amplitude = 1.0;
   for (int cells = 4; cells <= size / 4; cells *= 2) {
     cv::Mat coarse(cells, cells, CV_32FC1);
-    for (int i = 0; i < cells * cells; ++i) coarse.at<float>(i) = static_cast<float>(rng.Uniform(-1.0, 1.0) * amplitude);
+    for (int i = 0; i < cells * cells; ++i)
+      coarse.at<float>(i) = static_cast<float>(rng.Uniform(-1.0, 1.0) * amplitude);
     cv::Mat up;
     cv::resize(coarse, up, field.size(), 0, 0, cv::INTER_CUBIC);
     field += up;

@@ -16,7 +16,8 @@ Json MakeCocoAnnotations(const std::vector<CocoImage>& images, const std::string
   for (size_t i = 0; i < images.size(); ++i) {
     const CocoImage& image = images[i];
     const int image_id = static_cast<int>(i) + 1;
-    image_list.push_back({{"id", image_id}, {"file_name", image.file_name}, {"width", image.width}, {"height", image.height}});
+    image_list.push_back(
+        {{"id", image_id}, {"file_name", image.file_name}, {"width", image.width}, {"height", image.height}});
     for (const CodeAnnotation& code : image.codes) {
       Json polygon = Json::array();
       Json corners = Json::array();

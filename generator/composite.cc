@@ -22,8 +22,7 @@ cv::Rect BoundingRoi(const std::vector<cv::Point2d>& points, cv::Size image_size
   return cv::Rect(left, top, std::max(0, right - left), std::max(0, bottom - top));
 }
 
-WarpedPatch WarpPatch(const cv::Mat& patch, const cv::Matx33d& image_from_patch, const cv::Rect& roi,
-                      int supersample) {
+WarpedPatch WarpPatch(const cv::Mat& patch, const cv::Matx33d& image_from_patch, const cv::Rect& roi, int supersample) {
   WarpedPatch out;
   out.roi = roi;
   if (roi.empty()) return out;

@@ -8,17 +8,16 @@ namespace yardstick {
 // applied at `supersample` times the output resolution and box-filtered down, so module
 // edges are smooth at every scale and coverage at the patch border is fractional.
 struct WarpedPatch {
-  cv::Rect roi;       // where in the image
-  cv::Mat tone;       // 8UC1: 0 = ink, 255 = paper
-  cv::Mat coverage;   // 8UC1: share of the pixel covered by the patch
-  cv::Mat inner;      // 8UC1: share covered by the patch's inner region (the symbol area)
+  cv::Rect roi;      // where in the image
+  cv::Mat tone;      // 8UC1: 0 = ink, 255 = paper
+  cv::Mat coverage;  // 8UC1: share of the pixel covered by the patch
+  cv::Mat inner;     // 8UC1: share covered by the patch's inner region (the symbol area)
 };
 
 // `patch` is 8UC3: channel 0 the tone, 1 the patch's footprint (255 inside), 2 the inner
 // region (255 inside). `image_from_patch` maps patch pixel coordinates to image pixels, both
 // in OpenCV's convention (pixel centres at integers).
-WarpedPatch WarpPatch(const cv::Mat& patch, const cv::Matx33d& image_from_patch, const cv::Rect& roi,
-                      int supersample);
+WarpedPatch WarpPatch(const cv::Mat& patch, const cv::Matx33d& image_from_patch, const cv::Rect& roi, int supersample);
 
 // Region covering the given points plus a margin, clipped to the image.
 cv::Rect BoundingRoi(const std::vector<cv::Point2d>& points, cv::Size image_size, int margin = 2);

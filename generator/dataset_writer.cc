@@ -43,7 +43,8 @@ void WriteBytes(const fs::path& path, const std::vector<uint8_t>& bytes) {
 Json OptionsJson(const DatasetOptions& options, const std::string& backgrounds) {
   const GeneratorOptions& g = options.generator;
   return {{"seed", options.seed},
-          {"split", {{"train", options.split_counts[0]}, {"val", options.split_counts[1]}, {"test", options.split_counts[2]}}},
+          {"split",
+           {{"train", options.split_counts[0]}, {"val", options.split_counts[1]}, {"test", options.split_counts[2]}}},
           {"size", g.image_size},
           {"codes_per_image", {g.codes_min, g.codes_max}},
           {"min_side_px", g.min_side_px},
@@ -139,9 +140,10 @@ DatasetSummary GenerateDataset(const DatasetOptions& options) {
                    {"command", "generate"},
                    {"parameters", OptionsJson(options, backgrounds->description())},
                    {"counts", counts},
-                   {"timings", {{"seconds", summary.seconds},
-                                {"images_per_second", total / std::max(1e-9, summary.seconds)},
-                                {"jobs", options.jobs}}}};
+                   {"timings",
+                    {{"seconds", summary.seconds},
+                     {"images_per_second", total / std::max(1e-9, summary.seconds)},
+                     {"jobs", options.jobs}}}};
   WriteJsonAtomic(staged.staging() / "manifest.json", manifest);
   staged.Commit();
   return summary;

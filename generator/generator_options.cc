@@ -31,14 +31,18 @@ void GeneratorOptions::Check() const {
   if (codes_max < codes_min) Bad("--codes-per-image (maximum)", codes_max, "must be at least the minimum");
   if (codes_max > 30) Bad("--codes-per-image (maximum)", codes_max, "must be at most 30");
   if (!(min_side_px >= 40.0)) Bad("min_side_px", min_side_px, "must be at least 40 (1.4 px per module)");
-  if (!(max_side_fraction > 0.0 && max_side_fraction <= 0.7)) Bad("max_side_fraction", max_side_fraction, "must lie in (0, 0.7]");
+  if (!(max_side_fraction > 0.0 && max_side_fraction <= 0.7))
+    Bad("max_side_fraction", max_side_fraction, "must lie in (0, 0.7]");
   CheckFraction("max_corner_jitter", max_corner_jitter);
-  if (max_corner_jitter > 0.25) Bad("max_corner_jitter", max_corner_jitter, "must be at most 0.25 (keeps quads convex)");
-  if (!(max_foreshortening >= 0.0 && max_foreshortening <= 0.7)) Bad("max_foreshortening", max_foreshortening, "must lie in [0, 0.7]");
+  if (max_corner_jitter > 0.25)
+    Bad("max_corner_jitter", max_corner_jitter, "must be at most 0.25 (keeps quads convex)");
+  if (!(max_foreshortening >= 0.0 && max_foreshortening <= 0.7))
+    Bad("max_foreshortening", max_foreshortening, "must lie in [0, 0.7]");
   CheckFraction("hard_negative_rate", hard_negative_rate);
   CheckFraction("--occlusion", occlusion_rate);
   CheckFraction("--dirt", dirt_rate);
-  if (!(photometric_strength >= 0.0 && photometric_strength <= 2.0)) Bad("photometric_strength", photometric_strength, "must lie in [0, 2]");
+  if (!(photometric_strength >= 0.0 && photometric_strength <= 2.0))
+    Bad("photometric_strength", photometric_strength, "must lie in [0, 2]");
 
   const double max_side = max_side_fraction * image_size;
   if (max_side < min_side_px) {
@@ -61,7 +65,8 @@ void DatasetOptions::Check() const {
   if (out.empty()) throw InputError("--out is required");
   int total = 0;
   for (size_t i = 0; i < split_counts.size(); ++i) {
-    if (split_counts[i] < 0) Bad(std::string("--split (") + kSplitNames[i] + ")", split_counts[i], "must not be negative");
+    if (split_counts[i] < 0)
+      Bad(std::string("--split (") + kSplitNames[i] + ")", split_counts[i], "must not be negative");
     total += split_counts[i];
   }
   if (total <= 0) Bad("--count", total, "must be at least 1 image");

@@ -39,7 +39,7 @@ struct DatasetOptions {
   std::filesystem::path out;
   std::array<int, 3> split_counts = {4000, 1000, 1000};  // train, val, test
   uint64_t seed = 0;
-  int jobs = 0;  // 0 = all cores
+  int jobs = 0;                       // 0 = all cores
   std::filesystem::path backgrounds;  // empty = built-in photos
   std::filesystem::path payloads;     // optional text file, one payload per line; empty = random
   bool overwrite = false;

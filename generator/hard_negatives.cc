@@ -24,7 +24,8 @@ cv::Mat BarcodePatch(Rng& rng) {
   cv::Mat patch(static_cast<int>(total * unit * rng.Uniform(0.3, 0.6)), total * unit, CV_8UC1, cv::Scalar(255));
   int x = 5 * unit;
   for (int i = 0; i < bars; ++i) {
-    if (i % 2 == 0) cv::rectangle(patch, cv::Rect(x, unit * 3, widths[i] * unit, patch.rows - 6 * unit), cv::Scalar(0), cv::FILLED);
+    if (i % 2 == 0)
+      cv::rectangle(patch, cv::Rect(x, unit * 3, widths[i] * unit, patch.rows - 6 * unit), cv::Scalar(0), cv::FILLED);
     x += widths[i] * unit;
   }
   return patch;
@@ -86,7 +87,10 @@ void DrawHardNegatives(cv::Mat& image, Rng& rng) {
   const int count = static_cast<int>(rng.UniformInt(1, 3));
   for (int i = 0; i < count; ++i) {
     const int kind = static_cast<int>(rng.UniformInt(0, 3));
-    const cv::Mat tone = kind == 0 ? TextPatch(rng) : kind == 1 ? BarcodePatch(rng) : kind == 2 ? CheckerboardPatch(rng) : ModuleBlockPatch(rng);
+    const cv::Mat tone = kind == 0   ? TextPatch(rng)
+                         : kind == 1 ? BarcodePatch(rng)
+                         : kind == 2 ? CheckerboardPatch(rng)
+                                     : ModuleBlockPatch(rng);
     // A similarity with a slight perspective, placed anywhere (it may run off the edge).
     const double target = image.cols * rng.Uniform(0.08, 0.3);
     const double scale = target / std::max(tone.cols, tone.rows);
@@ -95,10 +99,11 @@ void DrawHardNegatives(cv::Mat& image, Rng& rng) {
     const double c = std::cos(angle) * scale, s = std::sin(angle) * scale;
     const cv::Point2d half(tone.cols / 2.0, tone.rows / 2.0);
     cv::Matx33d image_from_patch(c, -s, centre.x - (c * half.x - s * half.y),  //
-                                 s, c, centre.y - (s * half.x + c * half.y),  //
+                                 s, c, centre.y - (s * half.x + c * half.y),   //
                                  rng.Uniform(-1e-4, 1e-4) * scale, rng.Uniform(-1e-4, 1e-4) * scale, 1.0);
     std::vector<cv::Point2d> corners;
-    for (const cv::Point2d p : {cv::Point2d(0, 0), cv::Point2d(tone.cols, 0), cv::Point2d(tone.cols, tone.rows), cv::Point2d(0, tone.rows)}) {
+    for (const cv::Point2d p :
+         {cv::Point2d(0, 0), cv::Point2d(tone.cols, 0), cv::Point2d(tone.cols, tone.rows), cv::Point2d(0, tone.rows)}) {
       corners.push_back(ApplyHomography(image_from_patch, p - cv::Point2d(0.5, 0.5)));
     }
     const cv::Rect roi = BoundingRoi(corners, image.size());

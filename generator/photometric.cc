@@ -63,7 +63,8 @@ void ApplyPhotometric(cv::Mat& image, Rng& rng, double strength, double smallest
       const uint64_t bits = noise_rng.NextU64();
       for (size_t k = 0; k < 2 && i + k < count; ++k) {
         const uint64_t b = bits >> (32 * k);
-        const int sum = static_cast<int>((b & 0xFF) + ((b >> 8) & 0xFF) + ((b >> 16) & 0xFF) + ((b >> 24) & 0xFF)) - 510;
+        const int sum =
+            static_cast<int>((b & 0xFF) + ((b >> 8) & 0xFF) + ((b >> 16) & 0xFF) + ((b >> 24) & 0xFF)) - 510;
         const int v = data[i + k] + ((sum * scale_q16 + 32768) >> 16);
         data[i + k] = static_cast<uint8_t>(std::clamp(v, 0, 255));
       }

@@ -112,8 +112,10 @@ CodePlacement SampleCodePlacement(Rng& rng, const GeneratorOptions& options, dou
     const double lo = -kQuietZoneModules;
     const double hi = kQrModules + kQuietZoneModules;
     const Quad outer_sheet = {cv::Point2d(lo, lo), cv::Point2d(hi, lo), cv::Point2d(hi, hi), cv::Point2d(lo, hi)};
-    for (int i = 0; i < 4; ++i) placement.outer_corners[i] = ApplyHomography(placement.image_from_sheet, outer_sheet[i]);
-    if (!IsConvexClockwise(placement.outer_corners) || !InsideImage(placement.outer_corners, options.image_size)) continue;
+    for (int i = 0; i < 4; ++i)
+      placement.outer_corners[i] = ApplyHomography(placement.image_from_sheet, outer_sheet[i]);
+    if (!IsConvexClockwise(placement.outer_corners) || !InsideImage(placement.outer_corners, options.image_size))
+      continue;
     return placement;
   }
 }

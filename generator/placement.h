@@ -16,9 +16,9 @@ using Quad = std::array<cv::Point2d, 4>;
 // top-left corner at (0, 0), bottom-right at (29, 29)) to image pixels (OpenCV convention).
 struct CodePlacement {
   cv::Matx33d image_from_sheet;
-  Quad symbol_corners;  // TL, TR, BR, BL of the symbol, quiet zone excluded
-  Quad outer_corners;   // the same with the 4-module quiet zone
-  double side_px = 0.0; // nominal side before perspective
+  Quad symbol_corners;   // TL, TR, BR, BL of the symbol, quiet zone excluded
+  Quad outer_corners;    // the same with the 4-module quiet zone
+  double side_px = 0.0;  // nominal side before perspective
 };
 
 cv::Point2d ApplyHomography(const cv::Matx33d& h, const cv::Point2d& p);

@@ -48,7 +48,8 @@ cv::Mat CodePatch(const QrSymbol& symbol, int ppm) {
 
 void DrawDirt(cv::Mat& image, const CodePlacement& placement, Rng& rng) {
   const int spots = static_cast<int>(rng.UniformInt(2, 6));
-  const cv::Rect bounds = BoundingRoi({placement.symbol_corners.begin(), placement.symbol_corners.end()}, image.size(), 0);
+  const cv::Rect bounds =
+      BoundingRoi({placement.symbol_corners.begin(), placement.symbol_corners.end()}, image.size(), 0);
   for (int i = 0; i < spots; ++i) {
     cv::Mat overlay = image.clone();
     const cv::Point centre(static_cast<int>(rng.Uniform(bounds.x, bounds.x + bounds.width)),
@@ -56,7 +57,8 @@ void DrawDirt(cv::Mat& image, const CodePlacement& placement, Rng& rng) {
     const cv::Size axes(static_cast<int>(placement.side_px * rng.Uniform(0.03, 0.15)) + 1,
                         static_cast<int>(placement.side_px * rng.Uniform(0.03, 0.15)) + 1);
     const double shade = rng.Uniform(40, 140);
-    cv::ellipse(overlay, centre, axes, rng.Uniform(0, 180), 0, 360, cv::Scalar(shade * 0.8, shade * 0.9, shade), cv::FILLED, cv::LINE_AA);
+    cv::ellipse(overlay, centre, axes, rng.Uniform(0, 180), 0, 360, cv::Scalar(shade * 0.8, shade * 0.9, shade),
+                cv::FILLED, cv::LINE_AA);
     const double alpha = rng.Uniform(0.15, 0.4);
     cv::addWeighted(overlay(bounds), alpha, image(bounds), 1.0 - alpha, 0.0, image(bounds));
   }
@@ -104,9 +106,10 @@ TrainingSample GenerateTrainingSample(Rng& rng, const GeneratorOptions& options,
     QrSymbol symbol;
     {
       StageTimer timer(times ? &times->encode_symbol_ms : nullptr);
-      annotation.payload = payloads && !payloads->empty()
-                               ? (*payloads)[static_cast<size_t>(rng.UniformInt(0, static_cast<int64_t>(payloads->size()) - 1))]
-                               : SampleTrainingPayload(rng);
+      annotation.payload =
+          payloads && !payloads->empty()
+              ? (*payloads)[static_cast<size_t>(rng.UniformInt(0, static_cast<int64_t>(payloads->size()) - 1))]
+              : SampleTrainingPayload(rng);
       symbol = EncodeQrSymbol(annotation.payload);
     }
     WarpedPatch warped;
@@ -121,7 +124,8 @@ TrainingSample GenerateTrainingSample(Rng& rng, const GeneratorOptions& options,
       // Patch pixel x has its centre at sheet u = (x + 0.5) / ppm - quiet zone.
       const double offset = 0.5 / ppm - kQuietZoneModules;
       const cv::Matx33d sheet_from_patch(1.0 / ppm, 0, offset, 0, 1.0 / ppm, offset, 0, 0, 1);
-      const cv::Rect roi = BoundingRoi({placement.outer_corners.begin(), placement.outer_corners.end()}, sample.image.size());
+      const cv::Rect roi =
+          BoundingRoi({placement.outer_corners.begin(), placement.outer_corners.end()}, sample.image.size());
       warped = WarpPatch(patch, placement.image_from_sheet * sheet_from_patch, roi, supersample);
     }
     StageTimer timer(times ? &times->composite_ms : nullptr);
@@ -141,7 +145,8 @@ TrainingSample GenerateTrainingSample(Rng& rng, const GeneratorOptions& options,
   double smallest_module_px = 1e300;
   for (const CodeAnnotation& code : sample.codes) {
     for (int i = 0; i < 4; ++i) {
-      smallest_module_px = std::min(smallest_module_px, cv::norm(code.corners[(i + 1) % 4] - code.corners[i]) / kQrModules);
+      smallest_module_px =
+          std::min(smallest_module_px, cv::norm(code.corners[(i + 1) % 4] - code.corners[i]) / kQrModules);
     }
   }
   StageTimer timer(times ? &times->photometric_ms : nullptr);

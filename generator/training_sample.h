@@ -31,7 +31,7 @@ struct StageTimes {
   double negatives_ms = 0.0;
   double encode_symbol_ms = 0.0;  // libqrencode
   double warp_ms = 0.0;
-  double composite_ms = 0.0;      // blending, mask, dirt, occlusion
+  double composite_ms = 0.0;  // blending, mask, dirt, occlusion
   double photometric_ms = 0.0;
 };
 

@@ -46,7 +46,8 @@ MarkerView ProjectMarker(const MarkerSpec& marker, const Pose& T_world_camera, c
   view.distance_m = centre_camera.norm();
   const Eigen::Vector3d normal_camera = T_camera_marker.linear().col(2);
   const Eigen::Vector3d to_camera = -centre_camera;
-  const double cosine = view.distance_m > 0 ? std::clamp(normal_camera.dot(to_camera) / view.distance_m, -1.0, 1.0) : 1.0;
+  const double cosine =
+      view.distance_m > 0 ? std::clamp(normal_camera.dot(to_camera) / view.distance_m, -1.0, 1.0) : 1.0;
   view.viewing_angle_deg = std::acos(cosine) * 180.0 / std::numbers::pi;
   view.facing = cosine > 0.0;
   view.in_front = true;
@@ -66,7 +67,8 @@ MarkerView ProjectMarker(const MarkerSpec& marker, const Pose& T_world_camera, c
     max_x = std::max(max_x, q.x());
     min_y = std::min(min_y, q.y());
     max_y = std::max(max_y, q.y());
-    view.in_image = view.in_image && q.x() >= -0.5 && q.y() >= -0.5 && q.x() <= camera.width - 0.5 && q.y() <= camera.height - 0.5;
+    view.in_image =
+        view.in_image && q.x() >= -0.5 && q.y() >= -0.5 && q.x() <= camera.width - 0.5 && q.y() <= camera.height - 0.5;
     view.min_side_px = std::min(view.min_side_px, (view.quad[(i + 1) % 4] - q).norm());
   }
   view.touches_image = max_x >= -0.5 && max_y >= -0.5 && min_x <= camera.width - 0.5 && min_y <= camera.height - 0.5;

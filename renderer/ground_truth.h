@@ -15,7 +15,7 @@
 namespace yardstick {
 
 // Marker points in the world: symbol corners (TL, TR, BR, BL; quiet zone excluded) and
-// data-zone points (TL finder, TR finder, BL finder, alignment pattern), DESIGN.md §3.
+// data-zone points (TL finder, TR finder, BL finder, alignment pattern), docs/design/contract.md §3.
 std::array<Eigen::Vector3d, 4> MarkerQuadInWorld(const MarkerSpec& marker);
 std::array<Eigen::Vector3d, 4> MarkerDataZoneInWorld(const MarkerSpec& marker);
 
@@ -24,14 +24,14 @@ struct MarkerView {
   std::array<Eigen::Vector2d, 4> quad;
   std::array<Eigen::Vector2d, 4> datazone;
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // projection of the marker origin
-  double distance_m = 0.0;         // camera centre to marker centre
-  double viewing_angle_deg = 0.0;  // between the marker's face normal and the direction to the camera
-  bool in_front = false;           // every symbol corner lies in front of the camera (z > 1 cm)
-  bool facing = false;             // the camera sees the printed face (viewing angle < 90 deg)
-  bool in_image = false;           // in_front and every corner inside the image
-  bool touches_image = false;      // in_front and the quad's bounding box overlaps the image
-  double area_px = 0.0;            // area of the projected quad (shoelace), 0 unless in_front
-  double min_side_px = 0.0;        // shortest edge of the projected quad
+  double distance_m = 0.0;                           // camera centre to marker centre
+  double viewing_angle_deg = 0.0;                    // between the marker's face normal and the direction to the camera
+  bool in_front = false;                             // every symbol corner lies in front of the camera (z > 1 cm)
+  bool facing = false;                               // the camera sees the printed face (viewing angle < 90 deg)
+  bool in_image = false;                             // in_front and every corner inside the image
+  bool touches_image = false;                        // in_front and the quad's bounding box overlaps the image
+  double area_px = 0.0;                              // area of the projected quad (shoelace), 0 unless in_front
+  double min_side_px = 0.0;                          // shortest edge of the projected quad
 };
 
 MarkerView ProjectMarker(const MarkerSpec& marker, const Pose& T_world_camera, const CameraModel& camera);

@@ -7,8 +7,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <future>
 #include <cmath>
+#include <future>
 #include <thread>
 
 #include "core/error.h"
@@ -71,7 +71,8 @@ RenderedFrame FramePipeline::Render(FrameRenderer& renderer, int index, bool wit
 
 RenderRunSummary RenderRun(const Scene& scene, const RendererFactory& factory, const RenderRunOptions& options) {
   if (options.frames < 0) throw InputError("--frames = " + std::to_string(options.frames) + ": must be at least 1");
-  if (options.jobs < 0) throw InputError("--jobs = " + std::to_string(options.jobs) + ": must be 0 (all cores) or more");
+  if (options.jobs < 0)
+    throw InputError("--jobs = " + std::to_string(options.jobs) + ": must be 0 (all cores) or more");
   const auto start = std::chrono::steady_clock::now();
   const int frames = options.frames > 0 ? std::min(options.frames, scene.frame_count) : scene.frame_count;
   const int jobs = options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
@@ -111,7 +112,8 @@ RenderRunSummary RenderRun(const Scene& scene, const RendererFactory& factory, c
   const auto append = [&](Done& done) {
     const auto t0 = std::chrono::steady_clock::now();
     writer.AppendFrame(done.frame.index, done.frame.image, done.frame.T_world_camera, done.record);
-    write_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() + done.write_ms;
+    write_ms +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() + done.write_ms;
     render_ms += done.render_ms;
     backend_ms += done.frame.backend_ms;
     sensor_ms += done.frame.sensor_ms;
@@ -164,7 +166,8 @@ RenderRunSummary RenderRun(const Scene& scene, const RendererFactory& factory, c
     }
     // Release each backend on the thread that made it.
     arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<int>(0, jobs, 1), [&](const tbb::blocked_range<int>&) { renderers.local().reset(); });
+      tbb::parallel_for(tbb::blocked_range<int>(0, jobs, 1),
+                        [&](const tbb::blocked_range<int>&) { renderers.local().reset(); });
     });
   }
   progress.Finish();
@@ -172,42 +175,47 @@ RenderRunSummary RenderRun(const Scene& scene, const RendererFactory& factory, c
 
   Json warnings = Json::array();
   if (summary.frames_with_ground_code == 0) {
-    const std::string warning = "no frame shows a ground code (wholly in the image, at least half visible): the estimator cannot place this flight";
+    const std::string warning =
+        "no frame shows a ground code (wholly in the image, at least half visible): the estimator cannot place this "
+        "flight";
     summary.warnings.push_back(warning);
     warnings.push_back(warning);
     if (options.strict) throw InputError("--strict: scene '" + scene.source_file.string() + "': " + warning);
   }
   int inventory = 0, ground = 0;
   for (const MarkerSpec& m : scene.markers) (m.kind == MarkerKind::kGround ? ground : inventory)++;
-  const Json manifest = {
-      {"tool", "yardstick"},
-      {"version", kVersion},
-      {"command", "render"},
-      {"scene", scene.source_file.string()},
-      {"parameters", options.parameters},
-      {"counts", {{"frames", frames},
-                  {"frames_in_flight", scene.frame_count},
-                  {"markers", scene.markers.size()},
-                  {"ground_codes", ground},
-                  {"inventory_codes", inventory},
-                  {"objects", scene.objects.size()},
-                  {"frames_with_ground_code", summary.frames_with_ground_code}}},
-      {"status", summary.frames_with_ground_code == 0 ? "no_ground_code" : "ok"},
-      {"warnings", warnings},
-      {"timings", {{"seconds", summary.seconds},
-                   {"frames_per_second", frames / std::max(1e-9, summary.seconds)},
-                   {"jobs", jobs},
-                   {"backend_renders", renders},
-                   {"render_ms_per_frame", render_ms / std::max(1, frames)},
-                   {"backend_ms_per_frame", backend_ms / std::max(1, frames)},
-                   {"sensor_ms_per_frame", sensor_ms / std::max(1, frames)},
-                   {"write_ms_per_frame", write_ms / std::max(1, frames)}}}};
+  const Json manifest = {{"tool", "yardstick"},
+                         {"version", kVersion},
+                         {"command", "render"},
+                         {"scene", scene.source_file.string()},
+                         {"parameters", options.parameters},
+                         {"counts",
+                          {{"frames", frames},
+                           {"frames_in_flight", scene.frame_count},
+                           {"markers", scene.markers.size()},
+                           {"ground_codes", ground},
+                           {"inventory_codes", inventory},
+                           {"objects", scene.objects.size()},
+                           {"frames_with_ground_code", summary.frames_with_ground_code}}},
+                         {"status", summary.frames_with_ground_code == 0 ? "no_ground_code" : "ok"},
+                         {"warnings", warnings},
+                         {"timings",
+                          {{"seconds", summary.seconds},
+                           {"frames_per_second", frames / std::max(1e-9, summary.seconds)},
+                           {"jobs", jobs},
+                           {"backend_renders", renders},
+                           {"render_ms_per_frame", render_ms / std::max(1, frames)},
+                           {"backend_ms_per_frame", backend_ms / std::max(1, frames)},
+                           {"sensor_ms_per_frame", sensor_ms / std::max(1, frames)},
+                           {"write_ms_per_frame", write_ms / std::max(1, frames)}}}};
   writer.Finish(manifest);
   return summary;
 }
 
 RenderedFrameSource::RenderedFrameSource(const Scene& scene, const RendererFactory& factory, int frames)
-    : pipeline_(scene), renderer_(factory(scene)), frames_(frames > 0 ? std::min(frames, scene.frame_count) : scene.frame_count) {}
+    : pipeline_(scene),
+      renderer_(factory(scene)),
+      frames_(frames > 0 ? std::min(frames, scene.frame_count) : scene.frame_count) {}
 
 bool RenderedFrameSource::Next(Frame* frame) {
   if (next_ >= frames_) return false;

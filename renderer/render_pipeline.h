@@ -30,12 +30,12 @@ struct RenderedFrame {
   int index = 0;
   double timestamp_s = 0.0;
   Pose T_world_camera = Pose::Identity();  // at mid-exposure
-  cv::Mat image;  // 8UC3 BGR as the camera delivers it
-  cv::Mat mask;   // 16UC1, distorted like the image; empty unless asked
-  cv::Mat depth;  // 32FC1, distorted like the image; empty unless asked
-  int renders = 0;  // backend calls spent on this frame
-  double backend_ms = 0.0;  // in FrameRenderer::Render (readback included)
-  double sensor_ms = 0.0;   // averaging, sensor effects, distortion of image and labels
+  cv::Mat image;                           // 8UC3 BGR as the camera delivers it
+  cv::Mat mask;                            // 16UC1, distorted like the image; empty unless asked
+  cv::Mat depth;                           // 32FC1, distorted like the image; empty unless asked
+  int renders = 0;                         // backend calls spent on this frame
+  double backend_ms = 0.0;                 // in FrameRenderer::Render (readback included)
+  double sensor_ms = 0.0;                  // averaging, sensor effects, distortion of image and labels
 };
 
 class FramePipeline {
@@ -54,8 +54,8 @@ class FramePipeline {
 
 struct RenderRunOptions {
   RunFolderOptions folder;
-  int frames = 0;  // 0 = the whole flight; else the first N frames
-  int jobs = 1;    // worker threads, each with its own backend; 0 = all cores
+  int frames = 0;       // 0 = the whole flight; else the first N frames
+  int jobs = 1;         // worker threads, each with its own backend; 0 = all cores
   bool strict = false;  // a flight that never sees a ground code is bad input (exit 2)
   bool quiet = false;
   Json parameters;  // recorded in manifest.json

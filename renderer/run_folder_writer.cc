@@ -49,7 +49,8 @@ void WriteDepthExr(const fs::path& path, const cv::Mat& depth) {
   spec.attribute("compression", "zip");
   // OpenEXR stamps the write time (capDate) otherwise; a fixed stamp keeps runs byte-identical.
   spec.attribute("DateTime", "2000:01:01 00:00:00");
-  if (!output->open(path.string(), spec) || !output->write_image(OIIO::TypeDesc::FLOAT, pixels.data) || !output->close()) {
+  if (!output->open(path.string(), spec) || !output->write_image(OIIO::TypeDesc::FLOAT, pixels.data) ||
+      !output->close()) {
     throw InputError("cannot write '" + path.string() + "': " + output->geterror());
   }
 }
@@ -156,9 +157,11 @@ RunFolderWriter::RunFolderWriter(const Scene& scene, RunFolderOptions options) :
   WriteFileAtomic(dir / "scene.yaml", ResolvedSceneYaml(scene));
   if (o.video) {
     impl_->video = std::make_unique<cv::VideoWriter>();
-    const bool opened = impl_->video->open((dir / "video.mp4").string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'),
-                                           scene.fps, cv::Size(scene.camera.width, scene.camera.height), true);
-    if (!opened) throw std::runtime_error("OpenCV videoio (FFmpeg, mp4v) cannot open '" + (dir / "video.mp4").string() + "'");
+    const bool opened =
+        impl_->video->open((dir / "video.mp4").string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'),
+                           scene.fps, cv::Size(scene.camera.width, scene.camera.height), true);
+    if (!opened)
+      throw std::runtime_error("OpenCV videoio (FFmpeg, mp4v) cannot open '" + (dir / "video.mp4").string() + "'");
   }
 }
 
@@ -166,7 +169,8 @@ RunFolderWriter::~RunFolderWriter() = default;
 
 const fs::path& RunFolderWriter::staging() const { return impl_->staged->staging(); }
 
-void RunFolderWriter::WriteFrameFiles(int index, const cv::Mat& image, const cv::Mat& mask, const cv::Mat& depth) const {
+void RunFolderWriter::WriteFrameFiles(int index, const cv::Mat& image, const cv::Mat& mask,
+                                      const cv::Mat& depth) const {
   const fs::path& dir = impl_->staged->staging();
   if (impl_->options.format == FrameFormat::kPng) {
     WriteBytes(dir / "frames" / IndexedFileName(index, ".png"), EncodePng(image));

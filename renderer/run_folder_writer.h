@@ -1,6 +1,6 @@
 #pragma once
 
-// The run folder of DESIGN.md §4: frames/NNNNNN.png (or .jpg), video.mp4, camera.yaml,
+// The run folder of docs/design/contract.md §4: frames/NNNNNN.png (or .jpg), video.mp4, camera.yaml,
 // groundtruth.txt (TUM), frames.jsonl, markers.json, masks/NNNNNN.png (16-bit),
 // depth/NNNNNN.exr (optional), scene.yaml (resolved), manifest.json. Built in a staging folder
 // and renamed into place by Finish(), so a failed run leaves nothing at the destination.
@@ -29,7 +29,7 @@ namespace yardstick {
 struct MarkerInFrame {
   size_t marker_index = 0;  // into Scene::markers
   MarkerView view;
-  int visible_pixels = -1;  // pixels with its mask_id; -1 without a mask
+  int visible_pixels = -1;         // pixels with its mask_id; -1 without a mask
   double visible_fraction = -1.0;  // visible_pixels / projected area (clamped to 1); -1 without a mask
 };
 
@@ -47,10 +47,10 @@ enum class FrameFormat { kPng, kJpg };
 struct RunFolderOptions {
   std::filesystem::path out;
   bool overwrite = false;
-  bool depth = false;         // depth/NNNNNN.exr
-  bool video = true;          // video.mp4 (mp4v)
+  bool depth = false;  // depth/NNNNNN.exr
+  bool video = true;   // video.mp4 (mp4v)
   FrameFormat format = FrameFormat::kPng;
-  int jpeg_quality = 95;      // --format jpg
+  int jpeg_quality = 95;  // --format jpg
 };
 
 std::string IndexedFileName(int index, const char* extension);

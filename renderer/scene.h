@@ -20,12 +20,12 @@ enum class MarkerKind { kGround, kInventory };
 
 // A printed QR code (version 3-H) with its 4-module white quiet zone.
 struct MarkerSpec {
-  std::string id;       // unique in the scene, e.g. "G0", "I017"
+  std::string id;  // unique in the scene, e.g. "G0", "I017"
   MarkerKind kind = MarkerKind::kInventory;
-  std::string payload;  // schema of DESIGN.md §3
-  double side_m = 0.2;  // 29-module symbol without quiet zone
-  Pose T_world_marker = Pose::Identity();  // marker frame of DESIGN.md §3
-  int mask_id = 0;      // >= 1, its value in the 16-bit instance masks
+  std::string payload;                     // schema of docs/design/contract.md §3
+  double side_m = 0.2;                     // 29-module symbol without quiet zone
+  Pose T_world_marker = Pose::Identity();  // marker frame of docs/design/contract.md §3
+  int mask_id = 0;                         // >= 1, its value in the 16-bit instance masks
 };
 
 // A mesh from scenes/assets placed in the world. The asset is scaled so that its axis-aligned
@@ -46,7 +46,7 @@ struct LightingSpec {
 };
 
 struct GroundSpec {
-  double half_extent_m = 30.0;  // the floor is a square of this half size around the origin
+  double half_extent_m = 30.0;       // the floor is a square of this half size around the origin
   std::string texture = "concrete";  // "concrete" | "asphalt" (procedural) or a file path
   double texture_tile_m = 2.0;
 };
@@ -60,9 +60,9 @@ struct SensorSpec {
   double noise_sigma = 2.0;         // additive Gaussian, 8-bit levels
   double shot_noise = 0.0;          // signal-dependent noise scale
   double gain = 1.0;
-  double exposure_jitter = 0.0;     // per-frame relative brightness change (SD)
-  double vignetting = 0.0;          // relative darkening at the image corners
-  int jpeg_quality = 0;             // 0 = lossless; else JPEG round trip at this quality
+  double exposure_jitter = 0.0;  // per-frame relative brightness change (SD)
+  double vignetting = 0.0;       // relative darkening at the image corners
+  int jpeg_quality = 0;          // 0 = lossless; else JPEG round trip at this quality
   double defocus_sigma_px = 0.0;
 };
 

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <numbers>
 
 #include <Eigen/Geometry>
@@ -25,22 +25,34 @@ struct FaceFrame {
 
 FaceFrame FrameOf(const Eigen::Vector3d& s, Face face) {
   switch (face) {
-    case Face::kPlusX: return {{s.x() / 2, 0, s.z() / 2}, Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX()};
-    case Face::kMinusX: return {{-s.x() / 2, 0, s.z() / 2}, -Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(), -Eigen::Vector3d::UnitX()};
-    case Face::kPlusY: return {{0, s.y() / 2, s.z() / 2}, -Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitY()};
-    case Face::kMinusY: return {{0, -s.y() / 2, s.z() / 2}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ(), -Eigen::Vector3d::UnitY()};
-    case Face::kTop: return {{0, 0, s.z()}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()};
+    case Face::kPlusX:
+      return {{s.x() / 2, 0, s.z() / 2}, Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX()};
+    case Face::kMinusX:
+      return {
+          {-s.x() / 2, 0, s.z() / 2}, -Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(), -Eigen::Vector3d::UnitX()};
+    case Face::kPlusY:
+      return {{0, s.y() / 2, s.z() / 2}, -Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitY()};
+    case Face::kMinusY:
+      return {
+          {0, -s.y() / 2, s.z() / 2}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ(), -Eigen::Vector3d::UnitY()};
+    case Face::kTop:
+      return {{0, 0, s.z()}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()};
   }
   return {};
 }
 
 double FaceNormalAzimuth(Face face) {
   switch (face) {
-    case Face::kPlusX: return 0.0;
-    case Face::kMinusX: return std::numbers::pi;
-    case Face::kPlusY: return std::numbers::pi / 2;
-    case Face::kMinusY: return -std::numbers::pi / 2;
-    case Face::kTop: return 0.0;
+    case Face::kPlusX:
+      return 0.0;
+    case Face::kMinusX:
+      return std::numbers::pi;
+    case Face::kPlusY:
+      return std::numbers::pi / 2;
+    case Face::kMinusY:
+      return -std::numbers::pi / 2;
+    case Face::kTop:
+      return 0.0;
   }
   return 0.0;
 }
@@ -120,11 +132,16 @@ std::optional<Face> ParseFace(const std::string& text) {
 
 const char* FaceName(Face face) {
   switch (face) {
-    case Face::kPlusX: return "+x";
-    case Face::kMinusX: return "-x";
-    case Face::kPlusY: return "+y";
-    case Face::kMinusY: return "-y";
-    case Face::kTop: return "top";
+    case Face::kPlusX:
+      return "+x";
+    case Face::kMinusX:
+      return "-x";
+    case Face::kPlusY:
+      return "+y";
+    case Face::kMinusY:
+      return "-y";
+    case Face::kTop:
+      return "top";
   }
   return "?";
 }
@@ -132,10 +149,13 @@ const char* FaceName(Face face) {
 Eigen::Vector2d FaceExtent(const Eigen::Vector3d& s, Face face) {
   switch (face) {
     case Face::kPlusX:
-    case Face::kMinusX: return {s.y(), s.z()};
+    case Face::kMinusX:
+      return {s.y(), s.z()};
     case Face::kPlusY:
-    case Face::kMinusY: return {s.x(), s.z()};
-    case Face::kTop: return {s.x(), s.y()};
+    case Face::kMinusY:
+      return {s.x(), s.z()};
+    case Face::kTop:
+      return {s.x(), s.y()};
   }
   return {0, 0};
 }
@@ -222,7 +242,8 @@ std::vector<InventoryObject> GenerateLayout(const LayoutSpec& spec, uint64_t lay
       Eigen::Vector2d xy;
       double tier = rng.Uniform01();
       if (spec.region.shape == RegionShape::kRect) {
-        xy = {rng.Uniform(spec.region.x_range[0], spec.region.x_range[1]), rng.Uniform(spec.region.y_range[0], spec.region.y_range[1])};
+        xy = {rng.Uniform(spec.region.x_range[0], spec.region.x_range[1]),
+              rng.Uniform(spec.region.y_range[0], spec.region.y_range[1])};
       } else {
         const double r0 = spec.region.radius_range_m[0], r1 = spec.region.radius_range_m[1];
         const double r = std::sqrt(rng.Uniform(r0 * r0, r1 * r1));
@@ -262,7 +283,8 @@ std::vector<InventoryObject> GenerateLayout(const LayoutSpec& spec, uint64_t lay
       bool free = true;
       for (const Footprint& other : placed) free = free && !Overlap(footprint, other);
       for (const MarkerSpec& m : keep_clear) {
-        free = free && DistanceToFootprint(footprint, m.T_world_marker.translation().head<2>()) > SheetSide(m.side_m) * 0.7072;
+        free = free &&
+               DistanceToFootprint(footprint, m.T_world_marker.translation().head<2>()) > SheetSide(m.side_m) * 0.7072;
       }
       if (!free) continue;
 
@@ -274,7 +296,8 @@ std::vector<InventoryObject> GenerateLayout(const LayoutSpec& spec, uint64_t lay
       std::vector<int> cells(static_cast<size_t>(std::max(0, cols * rows)));
       for (size_t c = 0; c < cells.size(); ++c) cells[c] = static_cast<int>(c);
       for (size_t c = 0; c + 1 < cells.size(); ++c) {
-        std::swap(cells[c], cells[static_cast<size_t>(rng.UniformInt(static_cast<int64_t>(c), static_cast<int64_t>(cells.size()) - 1))]);
+        std::swap(cells[c], cells[static_cast<size_t>(
+                                rng.UniformInt(static_cast<int64_t>(c), static_cast<int64_t>(cells.size()) - 1))]);
       }
       cells.resize(static_cast<size_t>(codes_here));
       std::sort(cells.begin(), cells.end());
@@ -295,10 +318,11 @@ std::vector<InventoryObject> GenerateLayout(const LayoutSpec& spec, uint64_t lay
       done = true;
     }
     if (!done) {
-      throw InputError("inventory: cannot place object " + std::to_string(k + 1) + " of count = " + std::to_string(spec.count) +
-                       " (with its " + std::to_string(codes_here) + " codes) in the region after " +
-                       std::to_string(attempts_per_object) +
-                       " tries; enlarge inventory.region, reduce inventory.count or inventory.min_gap_m, or enlarge the faces");
+      throw InputError(
+          "inventory: cannot place object " + std::to_string(k + 1) + " of count = " + std::to_string(spec.count) +
+          " (with its " + std::to_string(codes_here) + " codes) in the region after " +
+          std::to_string(attempts_per_object) +
+          " tries; enlarge inventory.region, reduce inventory.count or inventory.min_gap_m, or enlarge the faces");
     }
   }
   return objects;

@@ -57,7 +57,7 @@ enum class RegionShape { kRect, kAnnulus };
 struct RegionSpec {
   RegionShape shape = RegionShape::kRect;
   Eigen::Vector2d x_range = Eigen::Vector2d(-5, 5), y_range = Eigen::Vector2d(-5, 5);  // kRect
-  Eigen::Vector2d centre = Eigen::Vector2d::Zero();                                     // kAnnulus
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();                                    // kAnnulus
   Eigen::Vector2d radius_range_m = Eigen::Vector2d(2, 4);
   Eigen::Vector2d azimuth_range_deg = Eigen::Vector2d(0, 360);
 };
@@ -69,7 +69,7 @@ struct RegionSpec {
 // yaw that turns `face` towards that point.
 struct LayoutSpec {
   int count = 0;
-  int codes = -1;  // -1: one per object
+  int codes = -1;                             // -1: one per object
   std::vector<std::filesystem::path> assets;  // drawn uniformly per object
   RegionSpec region;
   double min_gap_m = 0.15;

@@ -3,8 +3,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <numbers>
@@ -50,7 +50,8 @@ std::string ValueText(const YAML::Node& node) {
 // rejects the rest. Fields are named by their path ("camera.width").
 class MapReader {
  public:
-  MapReader(const fs::path& file, const YAML::Node& node, std::string path) : file_(file), node_(node), path_(std::move(path)) {
+  MapReader(const fs::path& file, const YAML::Node& node, std::string path)
+      : file_(file), node_(node), path_(std::move(path)) {
     if (!node_.IsMap()) Fail(node_, path_.empty() ? "scene" : path_, ValueText(node_), "expected a map of fields");
   }
 
@@ -58,7 +59,8 @@ class MapReader {
   const fs::path& file() const { return file_; }
   const YAML::Node& node() const { return node_; }
 
-  [[noreturn]] void Fail(const YAML::Node& at, const std::string& field, const std::string& value, const std::string& why) const {
+  [[noreturn]] void Fail(const YAML::Node& at, const std::string& field, const std::string& value,
+                         const std::string& why) const {
     const YAML::Mark mark = at.IsDefined() ? at.Mark() : node_.Mark();
     std::string message = Where(file_, mark) + ": " + field;
     if (!value.empty()) message += " = " + value;
@@ -77,7 +79,8 @@ class MapReader {
   }
 
   YAML::Node Require(const std::string& key) {
-    if (!Has(key)) Fail(node_, Field(key), "", "missing field (required in '" + (path_.empty() ? "scene" : path_) + "')");
+    if (!Has(key))
+      Fail(node_, Field(key), "", "missing field (required in '" + (path_.empty() ? "scene" : path_) + "')");
     return Get(key);
   }
 
@@ -117,14 +120,19 @@ class MapReader {
   uint64_t U64(const std::string& key, uint64_t fallback) {
     if (!Has(key)) return fallback;
     const YAML::Node v = Get(key);
-    if (v.IsScalar() && !v.Scalar().empty() && v.Scalar()[0] == '-') Fail(v, Field(key), ValueText(v), "expected a non-negative integer");
+    if (v.IsScalar() && !v.Scalar().empty() && v.Scalar()[0] == '-')
+      Fail(v, Field(key), ValueText(v), "expected a non-negative integer");
     return Convert<uint64_t>(v, Field(key), "a non-negative integer");
   }
-  bool Bool(const std::string& key, bool fallback) { return Has(key) ? Convert<bool>(Get(key), Field(key), "true or false") : fallback; }
+  bool Bool(const std::string& key, bool fallback) {
+    return Has(key) ? Convert<bool>(Get(key), Field(key), "true or false") : fallback;
+  }
   std::string String(const std::string& key, const std::string& fallback) {
     return Has(key) ? Convert<std::string>(Get(key), Field(key), "a string") : fallback;
   }
-  std::string RequiredString(const std::string& key) { return Convert<std::string>(Require(key), Field(key), "a string"); }
+  std::string RequiredString(const std::string& key) {
+    return Convert<std::string>(Require(key), Field(key), "a string");
+  }
 
   template <int N>
   Eigen::Matrix<double, N, 1> Vector(const YAML::Node& value, const std::string& field) const {
@@ -146,7 +154,9 @@ class MapReader {
   // [lo, hi] with lo <= hi.
   Eigen::Vector2d Range(const std::string& key, const Eigen::Vector2d& fallback) {
     const Eigen::Vector2d r = Vec<2>(key, fallback);
-    if (r[1] < r[0]) Fail(Get(key), Field(key), "[" + FormatDouble(r[0]) + ", " + FormatDouble(r[1]) + "]", "expected [low, high] with low <= high");
+    if (r[1] < r[0])
+      Fail(Get(key), Field(key), "[" + FormatDouble(r[0]) + ", " + FormatDouble(r[1]) + "]",
+           "expected [low, high] with low <= high");
     return r;
   }
   Eigen::Vector2d PositiveRange(const std::string& key, const Eigen::Vector2d& fallback) {
@@ -156,7 +166,8 @@ class MapReader {
   }
 
   Pose Matrix(const YAML::Node& value, const std::string& field) const {
-    if (!value.IsSequence() || value.size() != 4) Fail(value, field, ValueText(value), "expected a 4x4 row-major matrix (4 lists of 4 numbers)");
+    if (!value.IsSequence() || value.size() != 4)
+      Fail(value, field, ValueText(value), "expected a 4x4 row-major matrix (4 lists of 4 numbers)");
     Eigen::Matrix4d m;
     for (int r = 0; r < 4; ++r) m.row(r) = Vector<4>(value[r], field + "[" + std::to_string(r) + "]").transpose();
     const Eigen::Matrix3d rot = m.topLeftCorner<3, 3>();
@@ -219,15 +230,18 @@ void ParseCamera(MapReader& c, Scene* scene) {
   CameraModel& camera = scene->camera;
   camera.width = c.Int("width", 1440);
   camera.height = c.Int("height", 1440);
-  if (camera.width <= 0 || camera.width > 16384) c.Fail(c.Get("width"), c.Field("width"), std::to_string(camera.width), "must lie in [1, 16384]");
-  if (camera.height <= 0 || camera.height > 16384) c.Fail(c.Get("height"), c.Field("height"), std::to_string(camera.height), "must lie in [1, 16384]");
+  if (camera.width <= 0 || camera.width > 16384)
+    c.Fail(c.Get("width"), c.Field("width"), std::to_string(camera.width), "must lie in [1, 16384]");
+  if (camera.height <= 0 || camera.height > 16384)
+    c.Fail(c.Get("height"), c.Field("height"), std::to_string(camera.height), "must lie in [1, 16384]");
   scene->fps = c.Positive("fps", 30.0);
   const bool has_fov = c.Has("hfov_deg");
   const bool has_f = c.Has("fx");
   if (has_fov && has_f) c.Fail(c.Get("fx"), c.Field("fx"), "", "give either hfov_deg or fx/fy, not both");
   if (has_fov) {
     const double fov = c.RequiredDouble("hfov_deg");
-    if (!(fov > 0.0 && fov < 179.0)) c.Fail(c.Get("hfov_deg"), c.Field("hfov_deg"), FormatDouble(fov), "must lie in (0, 179) degrees");
+    if (!(fov > 0.0 && fov < 179.0))
+      c.Fail(c.Get("hfov_deg"), c.Field("hfov_deg"), FormatDouble(fov), "must lie in (0, 179) degrees");
     const CameraModel fov_camera = CameraModel::FromFieldOfView(camera.width, camera.height, fov);
     camera.fx = fov_camera.fx;
     camera.fy = fov_camera.fy;
@@ -240,7 +254,8 @@ void ParseCamera(MapReader& c, Scene* scene) {
   camera.cy = c.Double("cy", (camera.height - 1) / 2.0);
   if (c.Has("distortion")) {
     const YAML::Node d = c.Get("distortion");
-    if (!d.IsSequence() || (d.size() != 4 && d.size() != 5)) c.Fail(d, c.Field("distortion"), ValueText(d), "expected [k1, k2, p1, p2] or [k1, k2, p1, p2, k3]");
+    if (!d.IsSequence() || (d.size() != 4 && d.size() != 5))
+      c.Fail(d, c.Field("distortion"), ValueText(d), "expected [k1, k2, p1, p2] or [k1, k2, p1, p2, k3]");
     camera.distortion = {0, 0, 0, 0, 0};
     for (size_t i = 0; i < d.size(); ++i) camera.distortion[i] = c.Number(d[i], Indexed(c.Field("distortion"), i));
   }
@@ -250,7 +265,8 @@ void ParseCamera(MapReader& c, Scene* scene) {
 void ParseLighting(MapReader& l, LightingSpec* lighting) {
   if (l.Has("sun_direction")) {
     const Eigen::Vector3d d = l.Vec<3>("sun_direction", lighting->sun_direction_world);
-    if (d.norm() < 1e-9) l.Fail(l.Get("sun_direction"), l.Field("sun_direction"), "[0, 0, 0]", "must not be the zero vector");
+    if (d.norm() < 1e-9)
+      l.Fail(l.Get("sun_direction"), l.Field("sun_direction"), "[0, 0, 0]", "must not be the zero vector");
     lighting->sun_direction_world = d.normalized();
   }
   lighting->sun_intensity = l.NonNegative("sun_intensity", lighting->sun_intensity);
@@ -271,17 +287,20 @@ void ParseSensor(MapReader& s, SensorSpec* sensor) {
   sensor->exposure_s = s.NonNegative("exposure_s", sensor->exposure_s);
   sensor->motion_blur_subframes = s.Int("motion_blur_subframes", sensor->motion_blur_subframes);
   if (sensor->motion_blur_subframes < 1 || sensor->motion_blur_subframes > 64) {
-    s.Fail(s.Get("motion_blur_subframes"), s.Field("motion_blur_subframes"), std::to_string(sensor->motion_blur_subframes), "must lie in [1, 64]");
+    s.Fail(s.Get("motion_blur_subframes"), s.Field("motion_blur_subframes"),
+           std::to_string(sensor->motion_blur_subframes), "must lie in [1, 64]");
   }
   sensor->noise_sigma = s.NonNegative("noise_sigma", sensor->noise_sigma);
   sensor->shot_noise = s.NonNegative("shot_noise", sensor->shot_noise);
   sensor->gain = s.Positive("gain", sensor->gain);
   sensor->exposure_jitter = s.NonNegative("exposure_jitter", sensor->exposure_jitter);
   sensor->vignetting = s.NonNegative("vignetting", sensor->vignetting);
-  if (sensor->vignetting > 1.0) s.Fail(s.Get("vignetting"), s.Field("vignetting"), FormatDouble(sensor->vignetting), "must lie in [0, 1]");
+  if (sensor->vignetting > 1.0)
+    s.Fail(s.Get("vignetting"), s.Field("vignetting"), FormatDouble(sensor->vignetting), "must lie in [0, 1]");
   sensor->jpeg_quality = s.Int("jpeg_quality", sensor->jpeg_quality);
   if (sensor->jpeg_quality < 0 || sensor->jpeg_quality > 100) {
-    s.Fail(s.Get("jpeg_quality"), s.Field("jpeg_quality"), std::to_string(sensor->jpeg_quality), "must lie in [0, 100] (0 = lossless)");
+    s.Fail(s.Get("jpeg_quality"), s.Field("jpeg_quality"), std::to_string(sensor->jpeg_quality),
+           "must lie in [0, 100] (0 = lossless)");
   }
   sensor->defocus_sigma_px = s.NonNegative("defocus_sigma_px", sensor->defocus_sigma_px);
   s.Finish();
@@ -311,7 +330,8 @@ MarkerSpec ParseGroundCode(MapReader& g, size_t index) {
   if (g.Has("payload")) {
     const std::string given = g.RequiredString("payload");
     if (given != marker.payload) {
-      g.Fail(g.Get("payload"), g.Field("payload"), "'" + given + "'", "does not match the code's pose, which gives '" + marker.payload + "'");
+      g.Fail(g.Get("payload"), g.Field("payload"), "'" + given + "'",
+             "does not match the code's pose, which gives '" + marker.payload + "'");
     }
   }
   marker.side_m = payload.side_mm / 1000.0;
@@ -335,7 +355,9 @@ std::string InventoryPayloadOf(MapReader& r) {
   const std::string text = r.RequiredString("payload");
   const PayloadParseResult parsed = ParsePayload(text);
   if (!parsed.payload) r.Fail(r.Get("payload"), r.Field("payload"), "'" + text + "'", parsed.error);
-  if (parsed.payload->kind != PayloadKind::kInventory) r.Fail(r.Get("payload"), r.Field("payload"), "'" + text + "'", "an object's code must be an inventory payload (YS1:I:<item>)");
+  if (parsed.payload->kind != PayloadKind::kInventory)
+    r.Fail(r.Get("payload"), r.Field("payload"), "'" + text + "'",
+           "an object's code must be an inventory payload (YS1:I:<item>)");
   return text;
 }
 
@@ -356,12 +378,16 @@ InventoryObject ParseObject(MapReader& o, size_t index, const fs::path& scene_di
   object.asset = ResolveAsset(o, "asset", scene_dir);
   object.size_m = o.RequiredVec<3>("size_m");
   for (int i = 0; i < 3; ++i) {
-    if (!(object.size_m[i] > 0.0)) o.Fail(o.Get("size_m"), Indexed(o.Field("size_m"), static_cast<size_t>(i)), FormatDouble(object.size_m[i]), "sizes must be positive");
+    if (!(object.size_m[i] > 0.0))
+      o.Fail(o.Get("size_m"), Indexed(o.Field("size_m"), static_cast<size_t>(i)), FormatDouble(object.size_m[i]),
+             "sizes must be positive");
   }
   const Eigen::Vector3d position = o.Vec<3>("position", Eigen::Vector3d::Zero());
   const double yaw = o.Double("yaw_deg", 0.0);
   if (o.Has("T_world_object")) {
-    if (o.Has("position") || o.Has("yaw_deg")) o.Fail(o.Get("T_world_object"), o.Field("T_world_object"), "", "give T_world_object or position/yaw_deg, not both");
+    if (o.Has("position") || o.Has("yaw_deg"))
+      o.Fail(o.Get("T_world_object"), o.Field("T_world_object"), "",
+             "give T_world_object or position/yaw_deg, not both");
     object.T_world_object = o.Matrix(o.Get("T_world_object"), o.Field("T_world_object"));
   } else {
     object.T_world_object = Pose::Identity();
@@ -380,7 +406,8 @@ InventoryObject ParseObject(MapReader& o, size_t index, const fs::path& scene_di
     code.side_m = c.Positive("side_m", 0.2);
     if (!CodeFitsOnFace(object.size_m, code.face, code.offset_m, code.side_m)) {
       c.Fail(codes[i], c.Field("side_m"), FormatDouble(code.side_m),
-             std::string("the sheet (quiet zone included) does not fit on face ") + FaceName(code.face) + " of the object at offset_m");
+             std::string("the sheet (quiet zone included) does not fit on face ") + FaceName(code.face) +
+                 " of the object at offset_m");
     }
     c.Finish();
     result.codes.push_back(code);
@@ -396,7 +423,8 @@ LayoutSpec ParseLayout(MapReader& g, const fs::path& scene_dir) {
   spec.codes = g.Int("codes", spec.count);
   if (spec.codes < 0) g.Fail(g.Get("codes"), g.Field("codes"), std::to_string(spec.codes), "must not be negative");
   const YAML::Node assets = g.Require("assets");
-  if (!assets.IsSequence() || assets.size() == 0) g.Fail(assets, g.Field("assets"), ValueText(assets), "expected a list of asset names or paths");
+  if (!assets.IsSequence() || assets.size() == 0)
+    g.Fail(assets, g.Field("assets"), ValueText(assets), "expected a list of asset names or paths");
   {
     // Resolve each entry through a one-key map so the messages name the entry.
     for (size_t i = 0; i < assets.size(); ++i) {
@@ -408,7 +436,8 @@ LayoutSpec ParseLayout(MapReader& g, const fs::path& scene_dir) {
       } catch (const InputError& e) {
         std::string message = e.what();
         const std::string generic = Where(g.file(), wrapper.Mark());
-        if (message.rfind(generic, 0) == 0) message = Where(g.file(), assets[i].Mark()) + message.substr(generic.size());
+        if (message.rfind(generic, 0) == 0)
+          message = Where(g.file(), assets[i].Mark()) + message.substr(generic.size());
         throw InputError(message);
       }
     }
@@ -424,7 +453,9 @@ LayoutSpec ParseLayout(MapReader& g, const fs::path& scene_dir) {
       spec.region.shape = RegionShape::kAnnulus;
       spec.region.centre = r.Vec<2>("centre", spec.region.centre);
       spec.region.radius_range_m = r.Range("radius_m", spec.region.radius_range_m);
-      if (!(spec.region.radius_range_m[0] >= 0.0)) r.Fail(r.Get("radius_m"), r.Field("radius_m") + "[0]", FormatDouble(spec.region.radius_range_m[0]), "must not be negative");
+      if (!(spec.region.radius_range_m[0] >= 0.0))
+        r.Fail(r.Get("radius_m"), r.Field("radius_m") + "[0]", FormatDouble(spec.region.radius_range_m[0]),
+               "must not be negative");
       spec.region.azimuth_range_deg = r.Range("azimuth_deg", spec.region.azimuth_range_deg);
     } else {
       r.Fail(r.Get("shape"), r.Field("shape"), "'" + shape + "'", "expected rect or annulus");
@@ -443,7 +474,9 @@ LayoutSpec ParseLayout(MapReader& g, const fs::path& scene_dir) {
   spec.code_gap_m = g.NonNegative("code_gap_m", spec.code_gap_m);
   spec.item_prefix = g.String("item_prefix", spec.item_prefix);
   spec.first_item_number = g.Int("first_item_number", spec.first_item_number);
-  if (spec.first_item_number < 0) g.Fail(g.Get("first_item_number"), g.Field("first_item_number"), std::to_string(spec.first_item_number), "must not be negative");
+  if (spec.first_item_number < 0)
+    g.Fail(g.Get("first_item_number"), g.Field("first_item_number"), std::to_string(spec.first_item_number),
+           "must not be negative");
   g.Finish();
   try {
     spec.Check();
@@ -457,11 +490,13 @@ AimSpec ParseAim(MapReader& r) {
   AimSpec aim;
   if (r.Has("look_at")) {
     aim.look_at = r.RequiredVec<3>("look_at");
-    if (r.Has("yaw_deg") || r.Has("pitch_deg")) r.Fail(r.Get("look_at"), r.Field("look_at"), "", "give look_at or yaw_deg/pitch_deg, not both");
+    if (r.Has("yaw_deg") || r.Has("pitch_deg"))
+      r.Fail(r.Get("look_at"), r.Field("look_at"), "", "give look_at or yaw_deg/pitch_deg, not both");
   }
   if (r.Has("yaw_deg")) aim.yaw_deg = r.RequiredDouble("yaw_deg");
   aim.pitch_deg = r.Double("pitch_deg", 0.0);
-  if (aim.pitch_deg < -90.0 || aim.pitch_deg > 90.0) r.Fail(r.Get("pitch_deg"), r.Field("pitch_deg"), FormatDouble(aim.pitch_deg), "must lie in [-90, 90]");
+  if (aim.pitch_deg < -90.0 || aim.pitch_deg > 90.0)
+    r.Fail(r.Get("pitch_deg"), r.Field("pitch_deg"), FormatDouble(aim.pitch_deg), "must lie in [-90, 90]");
   return aim;
 }
 
@@ -474,7 +509,8 @@ TrajectorySpec ParseTrajectory(MapReader& t) {
                                                                {"orbit", TrajectoryType::kOrbit},
                                                                {"lawnmower", TrajectoryType::kLawnmower}};
   const auto found = kTypes.find(type);
-  if (found == kTypes.end()) t.Fail(t.Get("type"), t.Field("type"), "'" + type + "'", "expected keyframes, waypoints, line, orbit or lawnmower");
+  if (found == kTypes.end())
+    t.Fail(t.Get("type"), t.Field("type"), "'" + type + "'", "expected keyframes, waypoints, line, orbit or lawnmower");
   spec.type = found->second;
   spec.keyframe_rate_hz = t.Positive("keyframe_rate_hz", spec.keyframe_rate_hz);
   if (t.Has("jitter")) {
@@ -487,17 +523,21 @@ TrajectorySpec ParseTrajectory(MapReader& t) {
   const auto timing = [&] {
     spec.speed_mps = t.NonNegative("speed_mps", 0.0);
     spec.duration_s = t.NonNegative("duration_s", 0.0);
-    if (!(spec.speed_mps > 0.0) && !(spec.duration_s > 0.0)) t.Fail(t.node(), t.Field("speed_mps"), "", "give speed_mps or duration_s (positive)");
+    if (!(spec.speed_mps > 0.0) && !(spec.duration_s > 0.0))
+      t.Fail(t.node(), t.Field("speed_mps"), "", "give speed_mps or duration_s (positive)");
   };
   switch (spec.type) {
     case TrajectoryType::kKeyframes: {
       const std::vector<YAML::Node> keys = t.List("keyframes");
-      if (keys.empty()) t.Fail(t.node(), t.Field("keyframes"), "", "missing field (a list of {t, T_world_camera} or {t, position, look_at})");
+      if (keys.empty())
+        t.Fail(t.node(), t.Field("keyframes"), "",
+               "missing field (a list of {t, T_world_camera} or {t, position, look_at})");
       for (size_t i = 0; i < keys.size(); ++i) {
         MapReader k(t.file(), keys[i], Indexed(t.Field("keyframes"), i));
         TrajectoryKeyframe key;
         key.time_s = k.RequiredDouble("t");
-        if (i > 0 && !(key.time_s > spec.keyframes.back().time_s)) k.Fail(k.Get("t"), k.Field("t"), FormatDouble(key.time_s), "keyframe times must increase strictly");
+        if (i > 0 && !(key.time_s > spec.keyframes.back().time_s))
+          k.Fail(k.Get("t"), k.Field("t"), FormatDouble(key.time_s), "keyframe times must increase strictly");
         if (k.Has("T_world_camera")) {
           key.T_world_camera = k.Matrix(k.Get("T_world_camera"), k.Field("T_world_camera"));
         } else {
@@ -519,7 +559,8 @@ TrajectorySpec ParseTrajectory(MapReader& t) {
         WaypointSpec waypoint;
         waypoint.position = w.RequiredVec<3>("position");
         waypoint.aim = ParseAim(w);
-        if (waypoint.aim.look_at && (*waypoint.aim.look_at - waypoint.position).norm() < 1e-9) w.Fail(w.Get("look_at"), w.Field("look_at"), "", "equals position");
+        if (waypoint.aim.look_at && (*waypoint.aim.look_at - waypoint.position).norm() < 1e-9)
+          w.Fail(w.Get("look_at"), w.Field("look_at"), "", "equals position");
         waypoint.speed_mps = w.Positive("speed_mps", 1.0);
         waypoint.hover_s = w.NonNegative("hover_s", 0.0);
         w.Finish();
@@ -700,14 +741,17 @@ Scene ParseSceneYaml(const std::string& text, const fs::path& source, std::optio
     MarkerSpec& m = scene.markers[i];
     m.mask_id = static_cast<int>(i) + 1;
     if (!ids.emplace(m.id, i).second) top.Fail(marker_nodes[i], "id", "'" + m.id + "'", "marker ids must be unique");
-    if (!payloads.emplace(m.payload, i).second) top.Fail(marker_nodes[i], "payload", "'" + m.payload + "'", "two markers carry the same payload");
+    if (!payloads.emplace(m.payload, i).second)
+      top.Fail(marker_nodes[i], "payload", "'" + m.payload + "'", "two markers carry the same payload");
   }
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     if (!object_ids.insert(scene.objects[i].id).second) {
-      top.Fail(i < object_list.size() ? object_list[i] : root, Indexed("objects", i) + ".id", "'" + scene.objects[i].id + "'", "object ids must be unique");
+      top.Fail(i < object_list.size() ? object_list[i] : root, Indexed("objects", i) + ".id",
+               "'" + scene.objects[i].id + "'", "object ids must be unique");
     }
   }
-  if (scene.markers.size() > 65535) throw InputError(source.string() + ": more than 65535 markers do not fit 16-bit masks");
+  if (scene.markers.size() > 65535)
+    throw InputError(source.string() + ": more than 65535 markers do not fit 16-bit masks");
 
   MapReader t = top.Map("trajectory");
   const TrajectorySpec trajectory = ParseTrajectory(t);
@@ -716,7 +760,8 @@ Scene ParseSceneYaml(const std::string& text, const fs::path& source, std::optio
 
   if (top.Has("frames")) {
     scene.frame_count = top.Int("frames", 0);
-    if (scene.frame_count < 1) top.Fail(top.Get("frames"), "frames", std::to_string(scene.frame_count), "must be at least 1");
+    if (scene.frame_count < 1)
+      top.Fail(top.Get("frames"), "frames", std::to_string(scene.frame_count), "must be at least 1");
   } else {
     scene.frame_count = std::max(1, static_cast<int>(std::floor(duration * scene.fps + 1e-9)));
   }
@@ -766,7 +811,8 @@ void EmitMatrix(YAML::Emitter& out, const Pose& pose) {
 std::string ResolvedSceneYaml(const Scene& scene) {
   YAML::Emitter out;
   out.SetDoublePrecision(17);
-  out << YAML::Comment("Resolved scene: every generated object, code and keyframe written out; loads into the same scene.");
+  out << YAML::Comment(
+      "Resolved scene: every generated object, code and keyframe written out; loads into the same scene.");
   out << YAML::BeginMap;
   out << YAML::Key << "name" << YAML::Value << scene.name;
   out << YAML::Key << "seed" << YAML::Value << scene.seed;

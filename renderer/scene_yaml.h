@@ -20,7 +20,8 @@ namespace yardstick {
 // asset that does not exist, a payload outside the schema.
 Scene LoadSceneFile(const std::filesystem::path& path, std::optional<uint64_t> seed = std::nullopt);
 // The same from text; `source` names the file in messages and anchors relative asset paths.
-Scene ParseSceneYaml(const std::string& text, const std::filesystem::path& source, std::optional<uint64_t> seed = std::nullopt);
+Scene ParseSceneYaml(const std::string& text, const std::filesystem::path& source,
+                     std::optional<uint64_t> seed = std::nullopt);
 
 // The resolved scene as YAML in the same schema (trajectory as keyframes, objects and markers
 // explicit, layout_seed fixed). Doubles are written with 17 significant digits.

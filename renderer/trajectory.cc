@@ -114,7 +114,8 @@ void AddJitter(const JitterSpec& jitter, uint64_t seed, std::vector<TrajectoryKe
     Rng rng = MakeItemRng(seed, "trajectory", k + 1);
     const double t = key.time_s;
     Eigen::Vector3d offset;
-    for (int a = 0; a < 3; ++a) offset[a] = jitter.hover_wobble_m * std::sin(2.0 * std::numbers::pi * frequency[a] * t + phase[a]);
+    for (int a = 0; a < 3; ++a)
+      offset[a] = jitter.hover_wobble_m * std::sin(2.0 * std::numbers::pi * frequency[a] * t + phase[a]);
     const double innovation = rng.Normal(0.0, jitter.yaw_noise_deg * std::sqrt(1.0 - kKeep * kKeep));
     yaw = k == 0 ? rng.Normal(0.0, jitter.yaw_noise_deg) : kKeep * yaw + innovation;
     key.T_world_camera.translation() += offset;
@@ -152,7 +153,8 @@ Trajectory::Trajectory(std::vector<TrajectoryKeyframe> keyframes) : keyframes_(s
   if (keyframes_.empty()) throw std::invalid_argument("Trajectory: no keyframes");
   for (size_t i = 1; i < keyframes_.size(); ++i) {
     if (!(keyframes_[i].time_s > keyframes_[i - 1].time_s)) {
-      throw std::invalid_argument("Trajectory: keyframe times must increase strictly (keyframe " + std::to_string(i) + ")");
+      throw std::invalid_argument("Trajectory: keyframe times must increase strictly (keyframe " + std::to_string(i) +
+                                  ")");
     }
   }
 }
@@ -191,11 +193,13 @@ Pose Trajectory::PoseAt(double t) const {
 }
 
 void TrajectorySpec::Check() const {
-  if (!(keyframe_rate_hz > 0.0 && keyframe_rate_hz <= 1000.0)) Bad("keyframe_rate_hz", keyframe_rate_hz, "must lie in (0, 1000]");
+  if (!(keyframe_rate_hz > 0.0 && keyframe_rate_hz <= 1000.0))
+    Bad("keyframe_rate_hz", keyframe_rate_hz, "must lie in (0, 1000]");
   if (!(jitter.hover_wobble_m >= 0.0)) Bad("jitter.hover_wobble_m", jitter.hover_wobble_m, "must not be negative");
   if (!(jitter.wobble_hz >= 0.0)) Bad("jitter.wobble_hz", jitter.wobble_hz, "must not be negative");
   if (!(jitter.yaw_noise_deg >= 0.0)) Bad("jitter.yaw_noise_deg", jitter.yaw_noise_deg, "must not be negative");
-  const bool needs_timing = type == TrajectoryType::kLine || type == TrajectoryType::kOrbit || type == TrajectoryType::kLawnmower;
+  const bool needs_timing =
+      type == TrajectoryType::kLine || type == TrajectoryType::kOrbit || type == TrajectoryType::kLawnmower;
   if (needs_timing) {
     if (speed_mps < 0.0) Bad("speed_mps", speed_mps, "must be positive");
     if (duration_s < 0.0) Bad("duration_s", duration_s, "must be positive");
@@ -215,20 +219,25 @@ void TrajectorySpec::Check() const {
     case TrajectoryType::kWaypoints:
       if (waypoints.empty()) throw InputError("trajectory.waypoints: at least one waypoint is needed");
       for (size_t i = 0; i < waypoints.size(); ++i) {
-        if (!(waypoints[i].speed_mps > 0.0)) Bad("waypoints[" + std::to_string(i) + "].speed_mps", waypoints[i].speed_mps, "must be positive");
-        if (!(waypoints[i].hover_s >= 0.0)) Bad("waypoints[" + std::to_string(i) + "].hover_s", waypoints[i].hover_s, "must not be negative");
+        if (!(waypoints[i].speed_mps > 0.0))
+          Bad("waypoints[" + std::to_string(i) + "].speed_mps", waypoints[i].speed_mps, "must be positive");
+        if (!(waypoints[i].hover_s >= 0.0))
+          Bad("waypoints[" + std::to_string(i) + "].hover_s", waypoints[i].hover_s, "must not be negative");
         if (waypoints[i].aim.look_at && (*waypoints[i].aim.look_at - waypoints[i].position).norm() < 1e-9) {
           throw InputError("trajectory.waypoints[" + std::to_string(i) + "].look_at: equals the waypoint's position");
         }
       }
       break;
     case TrajectoryType::kLine:
-      if ((to - from).norm() < 1e-9 && !(duration_s > 0.0)) throw InputError("trajectory: from and to coincide; give duration_s to hover");
+      if ((to - from).norm() < 1e-9 && !(duration_s > 0.0))
+        throw InputError("trajectory: from and to coincide; give duration_s to hover");
       break;
     case TrajectoryType::kOrbit:
       if (!(radius_m >= 0.0)) Bad("radius_m", radius_m, "must not be negative");
-      if (sweep_deg == 0.0 && !(duration_s > 0.0)) Bad("sweep_deg", sweep_deg, "must not be 0 unless duration_s is given");
-      if (radius_m == 0.0 && !(duration_s > 0.0)) Bad("radius_m", radius_m, "must be positive unless duration_s is given");
+      if (sweep_deg == 0.0 && !(duration_s > 0.0))
+        Bad("sweep_deg", sweep_deg, "must not be 0 unless duration_s is given");
+      if (radius_m == 0.0 && !(duration_s > 0.0))
+        Bad("radius_m", radius_m, "must be positive unless duration_s is given");
       break;
     case TrajectoryType::kLawnmower:
       if (!(x_range[1] > x_range[0])) Bad("x_range[1]", x_range[1], "must exceed x_range[0]");
@@ -256,9 +265,8 @@ std::vector<TrajectoryKeyframe> BuildTrajectoryKeyframes(const TrajectorySpec& s
     case TrajectoryType::kLine: {
       const Eigen::Vector3d travel = spec.to - spec.from;
       const double duration = PassDuration(spec, travel.norm());
-      keyframes = Sample(duration, spec.keyframe_rate_hz, [&](double t) {
-        return Aim(spec.aim, spec.from + travel * (t / duration), travel);
-      });
+      keyframes = Sample(duration, spec.keyframe_rate_hz,
+                         [&](double t) { return Aim(spec.aim, spec.from + travel * (t / duration), travel); });
       break;
     }
     case TrajectoryType::kOrbit: {

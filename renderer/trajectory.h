@@ -46,7 +46,7 @@ class Trajectory {
 struct JitterSpec {
   double hover_wobble_m = 0.0;  // amplitude per axis
   double wobble_hz = 0.5;
-  double yaw_noise_deg = 0.0;   // SD of the yaw offset
+  double yaw_noise_deg = 0.0;  // SD of the yaw offset
   bool enabled() const { return hover_wobble_m > 0.0 || yaw_noise_deg > 0.0; }
 };
 
@@ -85,8 +85,8 @@ struct TrajectorySpec {
   // kLawnmower: lanes along x over the rectangle, lane_spacing_m apart in y.
   Eigen::Vector2d x_range = Eigen::Vector2d(-2, 2), y_range = Eigen::Vector2d(-2, 2);
   double lane_spacing_m = 1.0;
-  AimSpec aim;                  // line, orbit (look_at only), lawnmower
-  double speed_mps = 0.0;       // line, orbit, lawnmower: speed, or 0 to use duration_s
+  AimSpec aim;             // line, orbit (look_at only), lawnmower
+  double speed_mps = 0.0;  // line, orbit, lawnmower: speed, or 0 to use duration_s
   double duration_s = 0.0;
   double keyframe_rate_hz = 10.0;  // sampling of generated passes into keyframes
   JitterSpec jitter;

@@ -11,7 +11,7 @@ function(yardstick_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-set(test_dirs core generator estimator eval app)
+set(test_dirs core generator detector estimator eval app)
 if(YARDSTICK_BUILD_RENDERER)
   list(APPEND test_dirs renderer renderer_gl)
 endif()

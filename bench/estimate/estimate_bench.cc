@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "estimator/position/triangulation.h"
 #include "estimator/position_estimator.h"
-#include "estimator/triangulation.h"
-#include "synthetic_detections.h"
+#include "tests/support/synthetic_detections.h"
 
 using namespace yardstick;
 using Clock = std::chrono::steady_clock;
@@ -27,39 +27,39 @@ double Ms(Clock::time_point a, Clock::time_point b) { return std::chrono::durati
 int main(int argc, char** argv) {
   const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;
   for (const char* method : {"paper", "rays", "best"}) {
-  std::printf("back half, one code, method %s (pnp ippe, keypoints quad, DBSCAN 0.2/3)\n", method);
-  std::printf("%8s %10s %10s %10s %10s %12s %10s %12s\n", "frames", "pairs", "pose_ms", "refine_ms", "dbscan_ms",
-              "position_ms", "total_ms", "error_m");
-  for (int n : {50, 250, 1000, 5000}) {
-    testing::SyntheticScene scene;
-    scene.T_world_camera = testing::OrbitPoses(n, 0.8, 1.3, -30.0, 60.0, 1.6);
-    scene.inventory = {{"YS1:I:BENCH", Eigen::Vector3d(-2.2, 0.0, 0.8)}};
-    const DetectionsHeader header = testing::SyntheticHeader(scene);
-    const std::vector<FrameDetections> frames = testing::SyntheticDetections(scene);
-    EstimatorOptions options;
-    if (std::string(method) == "rays") options.position = PositionMethod::kRays;
-    if (std::string(method) == "best") {
-      ApplyMethodPreset("best", options);
-      options.keypoints = KeypointSet::kQuad;  // synthetic codes carry no pattern points
-    }
-    EstimateResult best;
-    double best_total = 1e300;
-    for (int r = 0; r < repeats; ++r) {
-      const Clock::time_point t0 = Clock::now();
-      EstimateResult result = EstimatePositions(header, frames, options);
-      const double total = Ms(t0, Clock::now());
-      if (total < best_total) {
-        best_total = total;
-        best = std::move(result);
+    std::printf("back half, one code, method %s (pnp ippe, keypoints quad, DBSCAN 0.2/3)\n", method);
+    std::printf("%8s %10s %10s %10s %10s %12s %10s %12s\n", "frames", "pairs", "pose_ms", "refine_ms", "dbscan_ms",
+                "position_ms", "total_ms", "error_m");
+    for (int n : {50, 250, 1000, 5000}) {
+      testing::SyntheticScene scene;
+      scene.T_world_camera = testing::OrbitPoses(n, 0.8, 1.3, -30.0, 60.0, 1.6);
+      scene.inventory = {{"YS1:I:BENCH", Eigen::Vector3d(-2.2, 0.0, 0.8)}};
+      const DetectionsHeader header = testing::SyntheticHeader(scene);
+      const std::vector<FrameDetections> frames = testing::SyntheticDetections(scene);
+      EstimatorOptions options;
+      if (std::string(method) == "rays") options.position = PositionMethod::kRays;
+      if (std::string(method) == "best") {
+        ApplyMethodPreset("best", options);
+        options.keypoints = KeypointSet::kQuad;  // synthetic codes carry no pattern points
       }
+      EstimateResult best;
+      double best_total = 1e300;
+      for (int r = 0; r < repeats; ++r) {
+        const Clock::time_point t0 = Clock::now();
+        EstimateResult result = EstimatePositions(header, frames, options);
+        const double total = Ms(t0, Clock::now());
+        if (total < best_total) {
+          best_total = total;
+          best = std::move(result);
+        }
+      }
+      const InventoryEstimate& e = best.inventory.at(0);
+      std::printf("%8d %10lld %10.2f %10.2f %10.2f %12.2f %10.2f %12.3g   (%s, %d frames used)\n", n,
+                  static_cast<long long>(e.pairs_used), best.timings.pose_ms + best.timings.disambiguation_ms,
+                  best.timings.refinement_ms, best.timings.dbscan_ms, best.timings.triangulation_ms, best_total,
+                  (e.position - scene.inventory[0].position).norm(), std::string(ToString(e.status)).c_str(),
+                  e.frames_used);
     }
-    const InventoryEstimate& e = best.inventory.at(0);
-    std::printf("%8d %10lld %10.2f %10.2f %10.2f %12.2f %10.2f %12.3g   (%s, %d frames used)\n", n,
-                static_cast<long long>(e.pairs_used), best.timings.pose_ms + best.timings.disambiguation_ms,
-                best.timings.refinement_ms, best.timings.dbscan_ms, best.timings.triangulation_ms, best_total,
-                (e.position - scene.inventory[0].position).norm(), std::string(ToString(e.status)).c_str(),
-                e.frames_used);
-  }
   }
 
   // The pair loop alone on 5,000 random rays.
@@ -68,7 +68,8 @@ int main(int argc, char** argv) {
   std::vector<Ray> rays(5000);
   for (Ray& ray : rays) {
     ray.origin = Eigen::Vector3d(g(rng), g(rng), 1.3 + 0.1 * g(rng));
-    ray.direction = (Eigen::Vector3d(-2.2, 0, 0.8) - ray.origin + 0.01 * Eigen::Vector3d(g(rng), g(rng), g(rng))).normalized();
+    ray.direction =
+        (Eigen::Vector3d(-2.2, 0, 0.8) - ray.origin + 0.01 * Eigen::Vector3d(g(rng), g(rng), g(rng))).normalized();
   }
   for (int threads : {1, 2}) {
     TriangulationOptions options;

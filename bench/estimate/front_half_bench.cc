@@ -9,9 +9,9 @@
 #include <cstdlib>
 #include <string>
 
-#include "estimator/frame_sources.h"
-#include "estimator/front_half.h"
-#include "estimator/segmenter.h"
+#include "detector/frame_sources.h"
+#include "detector/front_half.h"
+#include "detector/segmenter.h"
 
 int main(int argc, char** argv) {
   using namespace yardstick;

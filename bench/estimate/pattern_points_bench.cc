@@ -25,15 +25,15 @@
 
 #include "core/marker_geometry.h"
 #include "core/pose.h"
+#include "detector/classical_segmenter.h"
+#include "detector/code_reader.h"
+#include "detector/frame_sources.h"
+#include "detector/front_half.h"
+#include "detector/pattern_points.h"
+#include "detector/quad_fit.h"
+#include "detector/segmenter.h"
 #include "eval/run_truth.h"
-#include "estimator/classical_segmenter.h"
-#include "estimator/code_reader.h"
-#include "estimator/frame_sources.h"
-#include "estimator/front_half.h"
-#include "estimator/pattern_points.h"
-#include "estimator/quad_fit.h"
-#include "estimator/segmenter.h"
-#include "synthetic_code_view.h"
+#include "tests/support/synthetic_code_view.h"
 
 using namespace yardstick;
 
@@ -88,8 +88,10 @@ std::optional<Eigen::Vector2d> SquareCentre(const Eigen::Vector2d& sheet, Patter
       return Eigen::Vector2d(sheet.x() < 14.5 ? 3.5 : 25.5, sheet.y() < 14.5 ? 3.5 : 25.5);
     case PatternPointKind::kAlignmentOuter:
     case PatternPointKind::kAlignmentLight:
-    case PatternPointKind::kAlignmentCentre: return Eigen::Vector2d(22.5, 22.5);
-    default: return std::nullopt;
+    case PatternPointKind::kAlignmentCentre:
+      return Eigen::Vector2d(22.5, 22.5);
+    default:
+      return std::nullopt;
   }
 }
 
@@ -135,8 +137,8 @@ class Tally {
     std::printf("  %zu codes, %.1f pattern points per code (of %zu sites)%s\n", codes_,
                 codes_ ? double(all_.norm.size()) / codes_ : 0.0, PatternPointSites().size(),
                 not_a_site_ ? "; SOME AT NO SITE" : "");
-    std::printf("\n  pixel error (px)\n  %-18s %7s   %6s %6s %6s %6s   %s\n", "points", "count", "RMS", "median", "p95", "max",
-                "outward");
+    std::printf("\n  pixel error (px)\n  %-18s %7s   %6s %6s %6s %6s   %s\n", "points", "count", "RMS", "median", "p95",
+                "max", "outward");
     Print("quad corners", quad_);
     Print("data zone", zone_);
     Print("pattern (all)", all_);
@@ -144,15 +146,16 @@ class Tally {
     Print("  on lines 2/8/20", displaced_);
     for (int k = 0; k < kPatternPointKinds; ++k) {
       char extra[64];
-      std::snprintf(extra, sizeof extra, "   %4.1f of %2d per code", codes_ ? double(per_kind_[k].norm.size()) / codes_ : 0.0,
-                    sites[k]);
+      std::snprintf(extra, sizeof extra, "   %4.1f of %2d per code",
+                    codes_ ? double(per_kind_[k].norm.size()) / codes_ : 0.0, sites[k]);
       Print(PatternPointKindName(static_cast<PatternPointKind>(k)), per_kind_[k], extra);
     }
     const char* scales[3] = {"  < 3 px/module", "  3-4 px/module", "  >= 4 px/module"};
     for (int s = 0; s < 3; ++s) {
       char extra[64];
       std::snprintf(extra, sizeof extra, "   %4.1f per code, %zu codes",
-                    codes_by_scale_[s] ? double(by_scale_[s].norm.size()) / codes_by_scale_[s] : 0.0, codes_by_scale_[s]);
+                    codes_by_scale_[s] ? double(by_scale_[s].norm.size()) / codes_by_scale_[s] : 0.0,
+                    codes_by_scale_[s]);
       Print(scales[s], by_scale_[s], extra);
     }
   }
@@ -230,10 +233,11 @@ struct Cost {
   void Print() const {
     const double locate_s = read_with_s - read_without_s;
     const double before_s = detect_s - locate_s;
-    std::printf("\n  front-half cost (thread CPU time, one thread): %.1f ms per frame with pattern points, %.1f without "
-                "(+%.1f%%); %.3f ms per decoded code\n",
-                frames ? 1000 * detect_s / frames : 0.0, frames ? 1000 * before_s / frames : 0.0,
-                before_s > 0 ? 100.0 * locate_s / before_s : 0.0, codes ? 1000 * locate_s / codes : 0.0);
+    std::printf(
+        "\n  front-half cost (thread CPU time, one thread): %.1f ms per frame with pattern points, %.1f without "
+        "(+%.1f%%); %.3f ms per decoded code\n",
+        frames ? 1000 * detect_s / frames : 0.0, frames ? 1000 * before_s / frames : 0.0,
+        before_s > 0 ? 100.0 * locate_s / before_s : 0.0, codes ? 1000 * locate_s / codes : 0.0);
   }
 };
 
@@ -249,8 +253,8 @@ int RunFolder(const std::string& run, int max_frames, const std::string& spec) {
   Tally tally;
   Cost cost;
   std::map<std::string, std::vector<double>> pnp;
-  const std::vector<std::string> sets = {"quad corners (4)",    "data zone (4)",       "data zone (4) + LM",
-                                         "pattern points",      "pattern points + LM", "pattern + data zone",
+  const std::vector<std::string> sets = {"quad corners (4)",        "data zone (4)",       "data zone (4) + LM",
+                                         "pattern points",          "pattern points + LM", "pattern + data zone",
                                          "pattern off lines 2/8/20"};
   size_t ground_frames = 0;
   Frame frame;
@@ -346,7 +350,8 @@ int Synthetic(int views, double blur, double noise) {
       });
     }
   }
-  std::printf("pattern_points_bench synthetic: %d views, blur %.2f px, noise %.1f, %d decoded\n", views, blur, noise, decoded);
+  std::printf("pattern_points_bench synthetic: %d views, blur %.2f px, noise %.1f, %d decoded\n", views, blur, noise,
+              decoded);
   tally.PrintTable();
   cost.Print();
   return 0;

@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "core/marker_geometry.h"
-#include "estimator/pnp.h"
-#include "synthetic_detections.h"
+#include "estimator/pose/pnp.h"
+#include "tests/support/synthetic_detections.h"
 
 using namespace yardstick;
 using yardstick::testing::LookAt;
@@ -70,15 +70,15 @@ void Measure(const char* name, const CameraModel& camera, const std::vector<View
   std::printf("%-10s %-12s %10s %12s %12s %12s %10s\n", "keypoints", "pnp", ">1cm", "median_m", "p95_m", "max_m",
               "failed");
   for (KeypointSet keypoints : {KeypointSet::kQuad, KeypointSet::kDataZone}) {
-    for (PnpMethod method : {PnpMethod::kEpnp, PnpMethod::kIppe, PnpMethod::kIppeSquare, PnpMethod::kSqpnp,
-                             PnpMethod::kIterative}) {
+    for (PnpMethod method :
+         {PnpMethod::kEpnp, PnpMethod::kIppe, PnpMethod::kIppeSquare, PnpMethod::kSqpnp, PnpMethod::kIterative}) {
       if (keypoints == KeypointSet::kDataZone && method == PnpMethod::kIppeSquare) continue;  // not applicable
       int off = 0, failed = 0;
       std::vector<double> errors;
       int off_by_angle[4] = {0, 0, 0, 0}, n_by_angle[4] = {0, 0, 0, 0};
       for (const View& view : views) {
-        const PnpResult r = SolveMarkerPose(MarkerKeypoints(keypoints, 0.2), DetectionKeypoints(view.code, keypoints),
-                                            camera, method);
+        const PnpResult r =
+            SolveMarkerPose(MarkerKeypoints(keypoints, 0.2), DetectionKeypoints(view.code, keypoints), camera, method);
         const int bucket = std::min(3, static_cast<int>(view.angle_deg / 20.0));
         ++n_by_angle[bucket];
         if (r.status != PnpStatus::kOk) {
@@ -99,7 +99,8 @@ void Measure(const char* name, const CameraModel& camera, const std::vector<View
       std::printf("%-10s %-12s %9.1f%% %12.3g %12.3g %12.3g %10d   by angle 0-20/20-40/40-60/60+: ",
                   std::string(ToString(keypoints)).c_str(), std::string(ToString(method)).c_str(),
                   100.0 * off / views.size(), q(0.5), q(0.95), errors.empty() ? 0.0 : errors.back(), failed);
-      for (int b = 0; b < 4; ++b) std::printf("%.0f%%%s", n_by_angle[b] ? 100.0 * off_by_angle[b] / n_by_angle[b] : 0.0, b < 3 ? "/" : "\n");
+      for (int b = 0; b < 4; ++b)
+        std::printf("%.0f%%%s", n_by_angle[b] ? 100.0 * off_by_angle[b] / n_by_angle[b] : 0.0, b < 3 ? "/" : "\n");
     }
   }
 }
@@ -110,7 +111,8 @@ int main(int argc, char** argv) {
   const int count = argc > 1 ? std::atoi(argv[1]) : 2000;
   const uint64_t seed = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 1;
   const CameraModel camera = CameraModel::FromFieldOfView(1440, 1440, 70.0);
-  std::printf("PnP on exact projections of a 0.2 m code, error = |camera position - truth|, '>1cm' counts failures too\n");
+  std::printf(
+      "PnP on exact projections of a 0.2 m code, error = |camera position - truth|, '>1cm' counts failures too\n");
   Measure("random views (0.8-5 m, 0-75 deg)", camera, RandomViews(camera, count, seed));
   Measure("paper_yard orbit (r 0.8 m, h 1.3 m)", camera, OrbitViews(camera, 300));
   return 0;

@@ -11,8 +11,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <functional>
 #include <numbers>
@@ -124,7 +124,8 @@ Timing Time(int frames, const std::function<void(int)>& work) {
   for (int i = 1; i <= frames; ++i) {
     const auto frame_start = std::chrono::steady_clock::now();
     work(i);
-    timing.best_s = std::min(timing.best_s, std::chrono::duration<double>(std::chrono::steady_clock::now() - frame_start).count());
+    timing.best_s =
+        std::min(timing.best_s, std::chrono::duration<double>(std::chrono::steady_clock::now() - frame_start).count());
   }
   timing.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / frames;
   timing.cpu_s = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC / frames;
@@ -153,11 +154,16 @@ int main(int argc, char** argv) {
       continue;
     }
     if (i + 1 >= argc) flag.clear();
-    if (flag == "--frames") frames = std::atoi(argv[i + 1]);
-    else if (flag == "--subframes") subframes = std::atoi(argv[i + 1]);
-    else if (flag == "--size") size = std::atoi(argv[i + 1]);
-    else if (flag == "--sample") sample = argv[i + 1];
-    else if (flag == "--scene") scene_file = argv[i + 1];
+    if (flag == "--frames")
+      frames = std::atoi(argv[i + 1]);
+    else if (flag == "--subframes")
+      subframes = std::atoi(argv[i + 1]);
+    else if (flag == "--size")
+      size = std::atoi(argv[i + 1]);
+    else if (flag == "--sample")
+      sample = argv[i + 1];
+    else if (flag == "--scene")
+      scene_file = argv[i + 1];
     else {
       std::fprintf(stderr,
                    "usage: render_bench [--scene FILE] [--frames N] [--subframes S] [--size PX] [--sample DIR] "

@@ -26,8 +26,8 @@ GLuint Compile(const std::string& name, GLenum type, const std::string& source) 
   if (ok != GL_TRUE) {
     const std::string log = ShaderLog(shader);
     glDeleteShader(shader);
-    throw std::runtime_error("GLSL compile error in " + name + (type == GL_VERTEX_SHADER ? " (vertex)" : " (fragment)") +
-                             ": " + log);
+    throw std::runtime_error("GLSL compile error in " + name +
+                             (type == GL_VERTEX_SHADER ? " (vertex)" : " (fragment)") + ": " + log);
   }
   return shader;
 }

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 
-#include <opencv2/imgproc.hpp>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 
 namespace yardstick {
 
@@ -23,7 +23,8 @@ GLuint UploadTexture(const cv::Mat& image, float max_anisotropy, bool repeat, Mi
   // (measured: most of a renderer's set-up time with 50 marker textures).
   cv::Mat level = packed;
   for (int i = 0; i < levels; ++i) {
-    glTexSubImage2D(GL_TEXTURE_2D, i, 0, 0, level.cols, level.rows, grey ? GL_RED : GL_BGR, GL_UNSIGNED_BYTE, level.data);
+    glTexSubImage2D(GL_TEXTURE_2D, i, 0, 0, level.cols, level.rows, grey ? GL_RED : GL_BGR, GL_UNSIGNED_BYTE,
+                    level.data);
     if (i + 1 < levels) {
       cv::Mat next;
       cv::resize(level, next, cv::Size(std::max(1, level.cols / 2), std::max(1, level.rows / 2)), 0, 0, cv::INTER_AREA);
@@ -46,7 +47,8 @@ GpuMeshPart UploadMeshPart(const std::vector<float>& vertices, const std::vector
   glBindVertexArray(part.vertex_array);
   glGenBuffers(1, &part.vertex_buffer);
   glBindBuffer(GL_ARRAY_BUFFER, part.vertex_buffer);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)), vertices.data(), GL_STATIC_DRAW);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)), vertices.data(),
+               GL_STATIC_DRAW);
   glGenBuffers(1, &part.index_buffer);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, part.index_buffer);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(uint32_t)), indices.data(),

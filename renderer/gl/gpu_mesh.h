@@ -2,8 +2,8 @@
 
 #include <vector>
 
-#include <Eigen/Core>
 #include <GL/gl.h>
+#include <Eigen/Core>
 #include <opencv2/core.hpp>
 
 #include "renderer/gl/mesh_loader.h"

@@ -19,8 +19,9 @@ std::vector<float> MarkerSheetVertices(double side_m) {
   std::vector<float> vertices;
   for (const auto& uv : sheet) {
     const Eigen::Vector3d p = SheetToMarker(side_m, uv[0], uv[1]);
-    vertices.insert(vertices.end(), {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()), 0.0f,
-                                     0.0f, 1.0f, static_cast<float>((uv[0] + q) / n), static_cast<float>((uv[1] + q) / n)});
+    vertices.insert(vertices.end(),
+                    {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()), 0.0f, 0.0f, 1.0f,
+                     static_cast<float>((uv[0] + q) / n), static_cast<float>((uv[1] + q) / n)});
   }
   return vertices;
 }

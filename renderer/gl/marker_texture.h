@@ -15,7 +15,7 @@ inline constexpr int kMarkerTexelsPerModule = 8;
 // first. Throws InputError when the payload does not fit version 3-H.
 cv::Mat MarkerSheetImage(const std::string& payload);
 
-// Two triangles covering the sheet in the marker frame (DESIGN.md §3), counter-clockwise seen
+// Two triangles covering the sheet in the marker frame (docs/design/contract.md §3), counter-clockwise seen
 // from the printed face (+z), interleaved as MeshPart vertices (position, normal +z, texture
 // coordinates with v = 0 at the sheet's top edge).
 std::vector<float> MarkerSheetVertices(double side_m);

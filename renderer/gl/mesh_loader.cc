@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <string>
 
-#include <assimp/Importer.hpp>
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -17,15 +17,15 @@ namespace yardstick {
 namespace {
 
 std::string Lower(std::string text) {
-  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(text.begin(), text.end(), text.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return text;
 }
 
 // The diffuse texture of a material: a file next to the asset, or embedded ("*0") in glTF/GLB.
 cv::Mat LoadDiffuseTexture(const aiScene& scene, const aiMaterial& material, const std::filesystem::path& asset) {
   aiString name;
-  if (material.GetTextureCount(aiTextureType_DIFFUSE) == 0 &&
-      material.GetTextureCount(aiTextureType_BASE_COLOR) == 0) {
+  if (material.GetTextureCount(aiTextureType_DIFFUSE) == 0 && material.GetTextureCount(aiTextureType_BASE_COLOR) == 0) {
     return {};
   }
   if (material.GetTexture(aiTextureType_DIFFUSE, 0, &name) != AI_SUCCESS &&

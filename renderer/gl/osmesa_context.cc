@@ -12,13 +12,20 @@ namespace yardstick {
 OsmesaContext::OsmesaContext() {
   // Core profile 4.5: the compatibility profile of llvmpipe stops at 3.1 and lacks
   // glClipControl, which the reversed-Z depth buffer needs.
-  const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA,
-                            OSMESA_DEPTH_BITS, 0,
-                            OSMESA_STENCIL_BITS, 0,
-                            OSMESA_ACCUM_BITS, 0,
-                            OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                            OSMESA_CONTEXT_MAJOR_VERSION, 4,
-                            OSMESA_CONTEXT_MINOR_VERSION, 5,
+  const int attributes[] = {OSMESA_FORMAT,
+                            OSMESA_RGBA,
+                            OSMESA_DEPTH_BITS,
+                            0,
+                            OSMESA_STENCIL_BITS,
+                            0,
+                            OSMESA_ACCUM_BITS,
+                            0,
+                            OSMESA_PROFILE,
+                            OSMESA_CORE_PROFILE,
+                            OSMESA_CONTEXT_MAJOR_VERSION,
+                            4,
+                            OSMESA_CONTEXT_MINOR_VERSION,
+                            5,
                             0};
   context_ = OSMesaCreateContextAttribs(attributes, nullptr);
   if (context_ == nullptr) throw std::runtime_error("OSMesa: cannot create an OpenGL 4.5 core context");

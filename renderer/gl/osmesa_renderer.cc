@@ -275,7 +275,7 @@ void OsmesaRenderer::CreateFramebuffer() {
 void OsmesaRenderer::LoadScene(const Scene& scene) {
   // Ground: one quad; texture coordinates in tiles, scaled in the shader by u_uv_scale.
   const float e = static_cast<float>(scene.ground.half_extent_m);
-  const std::vector<float> ground_vertices = {-e, -e, 0, 0, 0, 1, -e, -e, e, -e, 0, 0, 0, 1, e, -e,
+  const std::vector<float> ground_vertices = {-e, -e, 0, 0, 0, 1, -e, -e, e,  -e, 0, 0, 0, 1, e,  -e,
                                               e,  e,  0, 0, 0, 1, e,  e,  -e, e,  0, 0, 0, 1, -e, e};
   ground_ = UploadMeshPart(ground_vertices, {0, 1, 2, 0, 2, 3});
   ground_texture_ = UploadTexture(MakeGroundTexture(scene.ground), std::min(anisotropy_, kSurfaceAnisotropy), true,
@@ -288,7 +288,8 @@ void OsmesaRenderer::LoadScene(const Scene& scene) {
   ground_tile_m_ = scene.ground.texture_tile_m > 0.0 ? scene.ground.texture_tile_m : 2.0;
 
   const std::vector<float> sheet = MarkerSheetVertices(1.0);
-  marker_sheet_ = UploadMeshPart(sheet, std::vector<uint32_t>(std::begin(kMarkerSheetIndices), std::end(kMarkerSheetIndices)));
+  marker_sheet_ =
+      UploadMeshPart(sheet, std::vector<uint32_t>(std::begin(kMarkerSheetIndices), std::end(kMarkerSheetIndices)));
 
   std::map<std::filesystem::path, int> mesh_of_asset;
   std::vector<Eigen::Vector3d> caster_points;
@@ -296,7 +297,8 @@ void OsmesaRenderer::LoadScene(const Scene& scene) {
     const std::filesystem::path key = std::filesystem::weakly_canonical(object.asset);
     auto found = mesh_of_asset.find(key);
     if (found == mesh_of_asset.end()) {
-      meshes_.push_back(UploadMesh(LoadMesh(object.asset), std::min(anisotropy_, kSurfaceAnisotropy), MipFilter::kNearestLevel));
+      meshes_.push_back(
+          UploadMesh(LoadMesh(object.asset), std::min(anisotropy_, kSurfaceAnisotropy), MipFilter::kNearestLevel));
       found = mesh_of_asset.emplace(key, static_cast<int>(meshes_.size()) - 1).first;
     }
     const GpuMesh& mesh = meshes_[found->second];
@@ -504,6 +506,8 @@ RenderedView OsmesaRenderer::Render(const Pose& T_world_camera, bool with_depth)
 
 }  // namespace
 
-std::unique_ptr<FrameRenderer> MakeOsmesaRenderer(const Scene& scene) { return std::make_unique<OsmesaRenderer>(scene); }
+std::unique_ptr<FrameRenderer> MakeOsmesaRenderer(const Scene& scene) {
+  return std::make_unique<OsmesaRenderer>(scene);
+}
 
 }  // namespace yardstick

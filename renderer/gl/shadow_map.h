@@ -2,8 +2,8 @@
 
 #include <vector>
 
-#include <Eigen/Core>
 #include <GL/gl.h>
+#include <Eigen/Core>
 
 namespace yardstick {
 

@@ -11,7 +11,8 @@ CameraModel IdealCanvas(const CameraModel& camera) {
   if (!camera.HasDistortion()) return canvas;
   double lo_x = 0, lo_y = 0, hi_x = camera.width - 1, hi_y = camera.height - 1;
   const auto visit = [&](int u, int v) {
-    const Eigen::Vector2d n = camera.Undistort(Eigen::Vector2d((u - camera.cx) / camera.fx, (v - camera.cy) / camera.fy));
+    const Eigen::Vector2d n =
+        camera.Undistort(Eigen::Vector2d((u - camera.cx) / camera.fx, (v - camera.cy) / camera.fy));
     const double x = camera.fx * n.x() + camera.cx, y = camera.fy * n.y() + camera.cy;
     if (!std::isfinite(x) || !std::isfinite(y)) return;
     lo_x = std::min(lo_x, x), hi_x = std::max(hi_x, x);

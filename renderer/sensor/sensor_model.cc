@@ -37,10 +37,11 @@ SensorModel::SensorModel(const SensorSpec& spec, const CameraModel& camera, uint
   if (spec_.vignetting > 0.0) {
     // cos^4-like fall-off approximated by 1 - v (r / r_corner)^2, v at the farthest corner;
     // a function of the position on the sensor, so applied after distortion.
-    const double r_corner2 = std::max({camera_.cx * camera_.cx + camera_.cy * camera_.cy,
-                                       std::pow(camera_.width - 1 - camera_.cx, 2) + camera_.cy * camera_.cy,
-                                       camera_.cx * camera_.cx + std::pow(camera_.height - 1 - camera_.cy, 2),
-                                       std::pow(camera_.width - 1 - camera_.cx, 2) + std::pow(camera_.height - 1 - camera_.cy, 2)});
+    const double r_corner2 =
+        std::max({camera_.cx * camera_.cx + camera_.cy * camera_.cy,
+                  std::pow(camera_.width - 1 - camera_.cx, 2) + camera_.cy * camera_.cy,
+                  camera_.cx * camera_.cx + std::pow(camera_.height - 1 - camera_.cy, 2),
+                  std::pow(camera_.width - 1 - camera_.cx, 2) + std::pow(camera_.height - 1 - camera_.cy, 2)});
     vignette_.create(camera_.height, camera_.width, CV_32FC3);
     for (int v = 0; v < vignette_.rows; ++v) {
       float* row = vignette_.ptr<float>(v);
@@ -170,8 +171,8 @@ cv::Mat SensorModel::DistortLabels(const cv::Mat& ideal_labels) const {
   const DistortionMap* map = MapFor(ideal_labels.size());
   if (map == nullptr) return ideal_labels.clone();
   // Outside the ideal image nothing is known: background label, or no depth.
-  const cv::Scalar border = ideal_labels.depth() == CV_32F ? cv::Scalar::all(std::numeric_limits<double>::infinity())
-                                                             : cv::Scalar::all(0);
+  const cv::Scalar border =
+      ideal_labels.depth() == CV_32F ? cv::Scalar::all(std::numeric_limits<double>::infinity()) : cv::Scalar::all(0);
   cv::Mat distorted;
   cv::remap(ideal_labels, distorted, map->x, map->y, cv::INTER_NEAREST, cv::BORDER_CONSTANT, border);
   return distorted;

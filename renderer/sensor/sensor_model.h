@@ -53,7 +53,7 @@ class SensorModel {
   CameraModel canvas_;
   uint64_t seed_;
   DistortionMap canvas_map_, camera_map_;  // empty without distortion
-  cv::Mat vignette_;  // 32FC3 gain per camera pixel, empty without vignetting
+  cv::Mat vignette_;                       // 32FC3 gain per camera pixel, empty without vignetting
 };
 
 }  // namespace yardstick

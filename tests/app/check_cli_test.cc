@@ -2,7 +2,7 @@
 // figure is perturbed beyond its tolerance, 2 on a malformed baseline.
 #include <gtest/gtest.h>
 
-#include "tests/cli_runner.h"
+#include "tests/support/cli_runner.h"
 
 #include <sys/wait.h>
 
@@ -19,11 +19,17 @@ namespace {
 TEST(CheckCliTest, PerturbedFigureFailsTheCheck) {
   const fs::path root = fs::temp_directory_path() / ("yardstick_check_cli_" + std::to_string(::getpid()));
   fs::create_directories(root / "report");
-  Json report = {{"cells", Json::array({{{"variant", "proposed"}, {"keypoints", "datazone"}, {"pnp", "ippe"},
-                                         {"mean_m", 0.1}, {"sd_m", 0.05}, {"median_m", 0.09}, {"located", 30}}})}};
+  Json report = {{"cells", Json::array({{{"variant", "proposed"},
+                                         {"keypoints", "datazone"},
+                                         {"pnp", "ippe"},
+                                         {"mean_m", 0.1},
+                                         {"sd_m", 0.05},
+                                         {"median_m", 0.09},
+                                         {"located", 30}}})}};
   WriteJsonAtomic(root / "report" / "ablation.json", report);
   const std::string base = (root / "baseline.json").string();
-  ASSERT_EQ(RunYardstick("check --report " + (root / "report").string() + " --baseline " + base + " --update-baseline"), 0);
+  ASSERT_EQ(RunYardstick("check --report " + (root / "report").string() + " --baseline " + base + " --update-baseline"),
+            0);
   EXPECT_EQ(RunYardstick("check --report " + (root / "report").string() + " --baseline " + base), 0);
   report["cells"][0]["mean_m"] = 0.2;  // tolerance is 0.025 m
   WriteJsonAtomic(root / "report" / "ablation.json", report);

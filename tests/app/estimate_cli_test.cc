@@ -1,7 +1,7 @@
 // `yardstick estimate` and `eval score` end to end on a small rendered run.
 #include <gtest/gtest.h>
 
-#include "tests/cli_runner.h"
+#include "tests/support/cli_runner.h"
 
 #include <sys/wait.h>
 
@@ -37,18 +37,21 @@ class EstimateCliTest : public ::testing::Test {
 fs::path EstimateCliTest::root_, EstimateCliTest::run_;
 
 TEST_F(EstimateCliTest, OracleGeometryAndDetectionsRoundTrip) {
-  const fs::path e1 = root_ / "e1.json", e2 = root_ / "e2.json", det = root_ / "det.jsonl", score = root_ / "score.json";
-  ASSERT_EQ(RunYardstick("estimate --quiet --run " + run_.string() + " --segmenter oracle --keypoints datazone --pnp ippe " +
-                         "--out " + e1.string() + " --detections-out " + det.string()),
-            0);
-  ASSERT_EQ(RunYardstick("estimate --quiet --from-detections " + det.string() + " --keypoints datazone --pnp ippe --out " +
-                         e2.string()),
+  const fs::path e1 = root_ / "e1.json", e2 = root_ / "e2.json", det = root_ / "det.jsonl",
+                 score = root_ / "score.json";
+  ASSERT_EQ(
+      RunYardstick("estimate --quiet --run " + run_.string() + " --segmenter oracle --keypoints datazone --pnp ippe " +
+                   "--out " + e1.string() + " --detections-out " + det.string()),
+      0);
+  ASSERT_EQ(RunYardstick("estimate --quiet --from-detections " + det.string() +
+                         " --keypoints datazone --pnp ippe --out " + e2.string()),
             0);
   EXPECT_EQ(WithoutTimings(ReadJsonFile(e1)), WithoutTimings(ReadJsonFile(e2)));
   // Same bytes up to the timings object, which comes last.
   const std::string t1 = ReadText(e1), t2 = ReadText(e2);
   EXPECT_EQ(t1.substr(0, t1.find("\"timings\"")), t2.substr(0, t2.find("\"timings\"")));
-  ASSERT_EQ(RunYardstick("eval score --run " + run_.string() + " --estimate " + e1.string() + " --out " + score.string()), 0);
+  ASSERT_EQ(
+      RunYardstick("eval score --run " + run_.string() + " --estimate " + e1.string() + " --out " + score.string()), 0);
   const Json scores = ReadJsonFile(score);
   EXPECT_EQ(scores["located"].get<int>(), 3);
   for (const Json& code : scores["per_code"]) {
@@ -98,8 +101,8 @@ TEST_F(EstimateCliTest, TruncatedVideoNeverCrashes) {
   const fs::path truncated = root_ / "truncated.mp4";
   std::ofstream(truncated, std::ios::binary) << video.substr(0, video.size() / 3);
   const fs::path out = root_ / "truncated.json";
-  const int code = RunYardstick("estimate --video " + truncated.string() + " --camera " + (run_ / "camera.yaml").string() +
-                                " --out " + out.string());
+  const int code = RunYardstick("estimate --video " + truncated.string() + " --camera " +
+                                (run_ / "camera.yaml").string() + " --out " + out.string());
   EXPECT_TRUE(code == 0 || code == 2) << code;
   if (code == 0) EXPECT_NO_THROW(ReadJsonFile(out));
   if (code == 2) EXPECT_FALSE(fs::exists(out));
@@ -107,8 +110,8 @@ TEST_F(EstimateCliTest, TruncatedVideoNeverCrashes) {
 
 TEST_F(EstimateCliTest, FramesWithoutGroundCodeGiveStatusesNotErrors) {
   const fs::path det = root_ / "det_all.jsonl", det_no_ground = root_ / "det_no_ground.jsonl", out = root_ / "ng.json";
-  ASSERT_EQ(RunYardstick("estimate --quiet --run " + run_.string() + " --segmenter oracle --out " + (root_ / "x.json").string() +
-                         " --detections-out " + det.string()),
+  ASSERT_EQ(RunYardstick("estimate --quiet --run " + run_.string() + " --segmenter oracle --out " +
+                         (root_ / "x.json").string() + " --detections-out " + det.string()),
             0);
   std::ifstream in(det);
   std::ofstream filtered(det_no_ground);

@@ -2,7 +2,7 @@
 // on the files it writes.
 #include <gtest/gtest.h>
 
-#include "tests/cli_runner.h"
+#include "tests/support/cli_runner.h"
 
 #include <sys/wait.h>
 
@@ -46,7 +46,8 @@ using Corners = std::array<Eigen::Vector2d, 4>;
 
 Corners CornersOf(const Json& annotation) {
   Corners c;
-  for (int i = 0; i < 4; ++i) c[i] = Eigen::Vector2d(annotation["corners"][i][0].get<double>(), annotation["corners"][i][1].get<double>());
+  for (int i = 0; i < 4; ++i)
+    c[i] = Eigen::Vector2d(annotation["corners"][i][0].get<double>(), annotation["corners"][i][1].get<double>());
   return c;
 }
 
@@ -109,8 +110,8 @@ TEST_F(GenerateCliTest, TwoHundredImagesMeetTheAcceptanceCriteria) {
         EXPECT_EQ(a["version"], 3);
         quads.push_back(CornersOf(a));
         const std::vector<DecodedQr> result = DecodeQrCodes(RectifySymbol(image, quads.back()));
-        decoded += result.size() == 1 && result[0].text == a["payload"].get<std::string>() && result[0].ec_level == "H" &&
-                   result[0].modules == 29;
+        decoded += result.size() == 1 && result[0].text == a["payload"].get<std::string>() &&
+                   result[0].ec_level == "H" && result[0].modules == 29;
       }
       for (size_t i = 0; i < quads.size(); ++i) {
         for (size_t j = i + 1; j < quads.size(); ++j) {
@@ -126,8 +127,8 @@ TEST_F(GenerateCliTest, TwoHundredImagesMeetTheAcceptanceCriteria) {
   }
   EXPECT_EQ(images, 200);
   const double decode_rate = static_cast<double>(decoded) / codes;
-  std::printf("generate --count 200: %d codes, decode rate %.4f, mask/polygon IoU mean %.4f min %.4f\n", codes, decode_rate,
-              iou_sum / images, iou_min);
+  std::printf("generate --count 200: %d codes, decode rate %.4f, mask/polygon IoU mean %.4f min %.4f\n", codes,
+              decode_rate, iou_sum / images, iou_min);
   EXPECT_GE(decode_rate, 0.995);
   EXPECT_GE(iou_sum / images, 0.98);
   EXPECT_GE(iou_min, 0.95);

@@ -2,7 +2,7 @@
 // parallel must merge to the same bytes; bad sweep files and shard specs are bad input.
 #include <gtest/gtest.h>
 
-#include "tests/cli_runner.h"
+#include "tests/support/cli_runner.h"
 
 #include <filesystem>
 #include <fstream>
@@ -27,9 +27,10 @@ class SweepCliTest : public ::testing::Test {
     fs::remove_all(root_);
     fs::create_directories(root_);
     config_ = root_ / "tiny.yaml";
-    std::ofstream(config_) << "name: tiny\nseed: 4\nscene: " << YARDSTICK_SOURCE_DIR
-                           << "/scenes/test_estimate.yaml\ntrials_per_cell: 2\nscene_overrides:\n  frames: 6\n"
-                           << "grid:\n  sensor.noise_sigma: [1, 6]\nestimator:\n  keypoints: [datazone, quad]\n  pnp: [ippe]\n";
+    std::ofstream(config_)
+        << "name: tiny\nseed: 4\nscene: " << YARDSTICK_SOURCE_DIR
+        << "/scenes/test_estimate.yaml\ntrials_per_cell: 2\nscene_overrides:\n  frames: 6\n"
+        << "grid:\n  sensor.noise_sigma: [1, 6]\nestimator:\n  keypoints: [datazone, quad]\n  pnp: [ippe]\n";
   }
   void TearDown() override { fs::remove_all(root_); }
   fs::path root_, config_;
@@ -107,7 +108,8 @@ TEST_F(SweepCliTest, BadInputExitsTwo) {
   std::ofstream(empty_grid) << "scene: " << YARDSTICK_SOURCE_DIR << "/scenes/test_estimate.yaml\ngrid: {}\n";
   EXPECT_EQ(RunYardstick("sweep --config " + empty_grid.string() + " --out " + out.string()), 2);
   const fs::path unknown = root_ / "unknown.yaml";
-  std::ofstream(unknown) << "scene: " << YARDSTICK_SOURCE_DIR << "/scenes/test_estimate.yaml\ngrid:\n  sensor.noise_sigma: [1]\nbogus: 1\n";
+  std::ofstream(unknown) << "scene: " << YARDSTICK_SOURCE_DIR
+                         << "/scenes/test_estimate.yaml\ngrid:\n  sensor.noise_sigma: [1]\nbogus: 1\n";
   EXPECT_EQ(RunYardstick("sweep --config " + unknown.string() + " --out " + out.string()), 2);
   EXPECT_EQ(RunYardstick("sweep --config " + (root_ / "missing.yaml").string() + " --out " + out.string()), 2);
   // A shard missing at merge time.

@@ -52,7 +52,8 @@ TEST(CameraTest, MalformedFilesNameTheField) {
   const fs::path path = fs::temp_directory_path() / "yardstick_camera_bad.yaml";
   {
     std::ofstream out(path);
-    out << "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\ncamera_matrix: !!opencv-matrix\n  rows: 2\n  cols: 2\n  dt: d\n  data: [1, 0, 0, 1]\n";
+    out << "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\ncamera_matrix: !!opencv-matrix\n  rows: 2\n  cols: "
+           "2\n  dt: d\n  data: [1, 0, 0, 1]\n";
   }
   try {
     ReadCameraYaml(path);

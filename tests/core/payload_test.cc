@@ -8,7 +8,8 @@ namespace yardstick {
 namespace {
 
 TEST(PayloadTest, GroundRoundTrip) {
-  for (const char* text : {"YS1:G:0:+0:+0:+0:0:200", "YS1:G:A7Z:-1250:+33:+5:359:9999", "YS1:G:ZZZZZZ:+9999:-9999:+0:90:1"}) {
+  for (const char* text :
+       {"YS1:G:0:+0:+0:+0:0:200", "YS1:G:A7Z:-1250:+33:+5:359:9999", "YS1:G:ZZZZZZ:+9999:-9999:+0:90:1"}) {
     const PayloadParseResult parsed = ParsePayload(text);
     ASSERT_TRUE(parsed.payload.has_value()) << text << ": " << parsed.error;
     EXPECT_EQ(parsed.payload->kind, PayloadKind::kGround);

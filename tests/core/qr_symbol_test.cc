@@ -19,7 +19,8 @@ void ExpectFinderAt(const QrSymbol& s, int col, int row) {
   for (int r = 0; r < 7; ++r) {
     for (int c = 0; c < 7; ++c) {
       const int ring = std::max(std::abs(r - 3), std::abs(c - 3));
-      EXPECT_EQ(s.IsDark(col + c, row + r), ring != 2) << "finder at (" << col << "," << row << ") module " << c << "," << r;
+      EXPECT_EQ(s.IsDark(col + c, row + r), ring != 2)
+          << "finder at (" << col << "," << row << ") module " << c << "," << r;
     }
   }
 }

@@ -13,13 +13,13 @@
 #include "core/error.h"
 #include "core/marker_geometry.h"
 #include "estimator/estimate_io.h"
-#include "estimator/pnp.h"
-#include "estimator/pose_ambiguity.h"
-#include "estimator/pose_refinement.h"
+#include "estimator/pose/pnp.h"
+#include "estimator/pose/pose_ambiguity.h"
+#include "estimator/pose/pose_refinement.h"
+#include "estimator/position/ray_least_squares.h"
+#include "estimator/position/triangulation.h"
 #include "estimator/position_estimator.h"
-#include "estimator/ray_least_squares.h"
-#include "estimator/triangulation.h"
-#include "synthetic_detections.h"
+#include "tests/support/synthetic_detections.h"
 
 namespace yardstick {
 namespace {
@@ -76,7 +76,8 @@ TEST(RayLeastSquaresTest, DegenerateAndHuberAgainstOutliers) {
   std::mt19937_64 rng(3);
   const Eigen::Vector3d target(-2.2, 0.3, 0.8);
   std::vector<Ray> rays = RaysAt(target, 60, 5e-4, rng);
-  for (int i = 0; i < 6; ++i) rays[i * 10].direction = (rays[i * 10].direction + Eigen::Vector3d(0, 0.02, 0)).normalized();
+  for (int i = 0; i < 6; ++i)
+    rays[i * 10].direction = (rays[i * 10].direction + Eigen::Vector3d(0, 0.02, 0)).normalized();
   EXPECT_LT((NearestPointToRays(rays).position - target).norm(), 0.01);
   RayLeastSquaresOptions bad;
   bad.iterations = -1;
@@ -113,8 +114,10 @@ Sequence FlippedSequence() {
   Sequence s;
   for (int f = 0; f < 60; ++f) {
     const double tilt = 0.3 + 0.004 * f;
-    const Pose truth = Pose(Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(0.01 * f, Eigen::Vector3d::UnitZ()));
-    const Pose mirror = Pose(Eigen::AngleAxisd(-tilt, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(0.01 * f, Eigen::Vector3d::UnitZ()));
+    const Pose truth =
+        Pose(Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(0.01 * f, Eigen::Vector3d::UnitZ()));
+    const Pose mirror = Pose(Eigen::AngleAxisd(-tilt, Eigen::Vector3d::UnitX()) *
+                             Eigen::AngleAxisd(0.01 * f, Eigen::Vector3d::UnitZ()));
     PoseChoiceFrame frame;
     frame.frame_index = f;
     const bool wrong_first = f % 5 == 2;
@@ -206,8 +209,8 @@ TEST(PoseRefinementTest, ReducesPoseErrorOnNoisyProjections) {
   int inside = 0, trials = 0;
   for (int trial = 0; trial < 60; ++trial) {
     const double a = trial * 0.1;
-    const Pose T_world_camera =
-        testing::LookAt(Eigen::Vector3d(0.8 * std::cos(a), 0.8 * std::sin(a), 1.3), Eigen::Vector3d(-1.6 * std::cos(a), -1.6 * std::sin(a), 0));
+    const Pose T_world_camera = testing::LookAt(Eigen::Vector3d(0.8 * std::cos(a), 0.8 * std::sin(a), 1.3),
+                                                Eigen::Vector3d(-1.6 * std::cos(a), -1.6 * std::sin(a), 0));
     const Pose truth = T_world_camera.inverse(Eigen::Isometry);
     CodeDetection code;
     if (!testing::ProjectMarker(camera, T_world_camera, Pose::Identity(), 0.2, code)) continue;
@@ -342,7 +345,8 @@ TEST(BestEstimatorTest, OwnCodePoseFixesShortBaselines) {
     const EstimateResult with = EstimatePositions(header, frames, options);
     options.fuse_code_pose = false;
     const EstimateResult without = EstimatePositions(header, frames, options);
-    if (with.inventory[0].status != InventoryStatus::kOk || without.inventory[0].status != InventoryStatus::kOk) continue;
+    if (with.inventory[0].status != InventoryStatus::kOk || without.inventory[0].status != InventoryStatus::kOk)
+      continue;
     fused += (with.inventory[0].position - scene.inventory[0].position).norm();
     rays_only += (without.inventory[0].position - scene.inventory[0].position).norm();
     ++located;

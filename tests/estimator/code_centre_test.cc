@@ -12,7 +12,7 @@
 
 #include "core/camera.h"
 #include "core/marker_geometry.h"
-#include "estimator/code_centre.h"
+#include "estimator/position/code_centre.h"
 
 namespace yardstick {
 namespace {
@@ -75,7 +75,9 @@ CodeDetection ExactDetection(const CameraModel& camera) {
   return code;
 }
 
-Eigen::Vector2d TrueCentrePixel(const CameraModel& camera) { return ProjectMarkerPoint(camera, Eigen::Vector3d::Zero()); }
+Eigen::Vector2d TrueCentrePixel(const CameraModel& camera) {
+  return ProjectMarkerPoint(camera, Eigen::Vector3d::Zero());
+}
 
 TEST(FitHomography, RecoversAKnownHomographyFromFourAndFromManyPoints) {
   Eigen::Matrix3d truth;

@@ -1,4 +1,4 @@
-#include "estimator/dbscan.h"
+#include "estimator/position/dbscan.h"
 
 #include <gtest/gtest.h>
 

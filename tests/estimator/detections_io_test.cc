@@ -9,7 +9,7 @@
 #include "core/error.h"
 #include "estimator/estimate_io.h"
 #include "estimator/position_estimator.h"
-#include "synthetic_detections.h"
+#include "tests/support/synthetic_detections.h"
 
 namespace yardstick {
 namespace {
@@ -108,7 +108,8 @@ void ExpectInputError(const std::string& name, const std::string& text, const st
   } catch (const InputError& e) {
     const std::string message = e.what();
     EXPECT_NE(message.find(path), std::string::npos) << message;
-    for (const std::string& needle : needles) EXPECT_NE(message.find(needle), std::string::npos) << name << ": " << message;
+    for (const std::string& needle : needles)
+      EXPECT_NE(message.find(needle), std::string::npos) << name << ": " << message;
   }
 }
 
@@ -223,9 +224,15 @@ TEST(DetectionsIoTest, DamagedFilesNeverCrashTheBackHalf) {
     for (int k = 0; k < edits; ++k) {
       const size_t at = rng() % damaged.size();
       switch (rng() % 3) {
-        case 0: damaged[at] = alphabet[rng() % alphabet.size()]; break;
-        case 1: damaged.erase(damaged.begin() + static_cast<std::ptrdiff_t>(at)); break;
-        default: damaged.insert(damaged.begin() + static_cast<std::ptrdiff_t>(at), alphabet[rng() % alphabet.size()]); break;
+        case 0:
+          damaged[at] = alphabet[rng() % alphabet.size()];
+          break;
+        case 1:
+          damaged.erase(damaged.begin() + static_cast<std::ptrdiff_t>(at));
+          break;
+        default:
+          damaged.insert(damaged.begin() + static_cast<std::ptrdiff_t>(at), alphabet[rng() % alphabet.size()]);
+          break;
       }
     }
     WriteText(path, damaged);

@@ -1,10 +1,10 @@
-#include "estimator/drone_pose.h"
+#include "estimator/pose/drone_pose.h"
 
 #include <gtest/gtest.h>
 
 #include <numbers>
 
-#include "synthetic_detections.h"
+#include "tests/support/synthetic_detections.h"
 
 namespace yardstick {
 namespace {
@@ -30,7 +30,7 @@ TEST(DronePoseTest, ClassifiesPayloads) {
                  Square("hello", 0, 0, 10),
                  Square("YS1:I:A", 0, 0, 10),
                  Square("YS1:G:1:+1000:+0:+0:0:200", 0, 0, 30),
-                 Square("YS1:I:B", 50, 50, 12),  // the same payload again, larger
+                 Square("YS1:I:B", 50, 50, 12),              // the same payload again, larger
                  Square("YS1:G:0:+0:+0:+0:0:0", 0, 0, 40)};  // side 0: outside the schema
   const ClassifiedCodes c = ClassifyCodes(frame);
   EXPECT_EQ(c.outside_schema, 2);

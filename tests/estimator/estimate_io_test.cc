@@ -7,11 +7,10 @@
 
 #include "core/error.h"
 #include "estimator/detections_io.h"
-#include "synthetic_detections.h"
+#include "tests/support/synthetic_detections.h"
 
 namespace yardstick {
 namespace {
-
 
 testing::SyntheticScene Scene() {
   testing::SyntheticScene scene;

@@ -1,4 +1,4 @@
-#include "estimator/pnp.h"
+#include "estimator/pose/pnp.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <random>
 
 #include "core/error.h"
-#include "synthetic_detections.h"
+#include "tests/support/synthetic_detections.h"
 
 namespace yardstick {
 namespace {
@@ -25,7 +25,7 @@ std::vector<Pose> ViewPoses() {
   const double pi = std::numbers::pi;
   return {
       LookAt({0.3, 0.2, 1.5}, {0, 0, 0}),
-      LookAt({1.2, 0.4, 1.3}, {0, 0, 0}),           // paper_yard-like, ~45 deg
+      LookAt({1.2, 0.4, 1.3}, {0, 0, 0}),                     // paper_yard-like, ~45 deg
       Rolled(LookAt({-2.0, 1.0, 1.5}, {0.3, -0.2, 0}), 0.7),  // ~56 deg, off-centre
       Rolled(LookAt({0.1, -2.5, 1.5}, {0, 0, 0}), pi),        // upside down
       LookAt({0.5, 0.5, 3.5}, {0.6, -0.4, 0}),
@@ -40,8 +40,8 @@ double PositionError(const PnpResult& r, const Pose& T_world_camera) {
 }
 
 TEST(PnpTest, NamesRoundTrip) {
-  for (PnpMethod m : {PnpMethod::kEpnp, PnpMethod::kIppe, PnpMethod::kIppeSquare, PnpMethod::kSqpnp,
-                      PnpMethod::kIterative}) {
+  for (PnpMethod m :
+       {PnpMethod::kEpnp, PnpMethod::kIppe, PnpMethod::kIppeSquare, PnpMethod::kSqpnp, PnpMethod::kIterative}) {
     EXPECT_EQ(ParsePnpMethod(ToString(m)), m);
   }
   EXPECT_EQ(ParseKeypointSet("quad"), KeypointSet::kQuad);
@@ -124,7 +124,8 @@ TEST(PnpTest, NoisyProjectionsStayClose) {
         // 0.3 px on a 0.2 m code 1.3-3 m away: centimetres, not the planar flip (metres).
         // Beyond ~3 m the 0.2 m code spans ~60 px and the planar ambiguity (the mirrored pose)
         // takes over under noise: the far view is only checked for being finite.
-        if (pose.translation().norm() < 3.0) worst = std::max(worst, PositionError(r, pose) / pose.translation().norm());
+        if (pose.translation().norm() < 3.0)
+          worst = std::max(worst, PositionError(r, pose) / pose.translation().norm());
         EXPECT_TRUE(r.T_camera_marker.matrix().allFinite());
         EXPECT_LT(r.rms_reprojection_px, 2.0);
       }
@@ -139,8 +140,8 @@ TEST(PnpTest, UndistortsThePointsFirst) {
   for (const Pose& pose : ViewPoses()) {
     CodeDetection code;
     ASSERT_TRUE(ProjectMarker(camera, pose, Pose::Identity(), kSide, code));
-    const PnpResult r = SolveMarkerPose(MarkerKeypoints(KeypointSet::kDataZone, kSide), code.datazone, camera,
-                                        PnpMethod::kIppe);
+    const PnpResult r =
+        SolveMarkerPose(MarkerKeypoints(KeypointSet::kDataZone, kSide), code.datazone, camera, PnpMethod::kIppe);
     ASSERT_EQ(r.status, PnpStatus::kOk);
     EXPECT_LT(PositionError(r, pose), 1e-6);
   }
@@ -154,8 +155,8 @@ TEST(PnpTest, BadInputGivesAStatusNeverNaN) {
   image[2].x() = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(SolveMarkerPose(object, image, camera, PnpMethod::kIppe).status, PnpStatus::kInvalidInput);
   // All image points on one spot or a line: whatever the solver does, no NaN comes back.
-  for (PnpMethod method : {PnpMethod::kEpnp, PnpMethod::kIppe, PnpMethod::kIppeSquare, PnpMethod::kSqpnp,
-                           PnpMethod::kIterative}) {
+  for (PnpMethod method :
+       {PnpMethod::kEpnp, PnpMethod::kIppe, PnpMethod::kIppeSquare, PnpMethod::kSqpnp, PnpMethod::kIterative}) {
     for (const auto& points : {std::array<Eigen::Vector2d, 4>{Eigen::Vector2d(5, 5), Eigen::Vector2d(5, 5),
                                                               Eigen::Vector2d(5, 5), Eigen::Vector2d(5, 5)},
                                std::array<Eigen::Vector2d, 4>{Eigen::Vector2d(0, 0), Eigen::Vector2d(10, 0),

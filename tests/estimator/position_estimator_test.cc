@@ -4,7 +4,7 @@
 
 #include "core/error.h"
 #include "estimator/estimate_io.h"
-#include "synthetic_detections.h"
+#include "tests/support/synthetic_detections.h"
 
 namespace yardstick {
 namespace {
@@ -63,7 +63,8 @@ TEST(PositionEstimatorTest, ExactDetectionsGiveExactPositions) {
           EXPECT_EQ(e.frames_counted, 60);
           EXPECT_EQ(e.frames_used, 60);
           EXPECT_EQ(e.pairs_used, 60 * 59 / 2);
-          EXPECT_LT((e.position - truth.position).norm(), 1e-6) << truth.payload << " " << VariantName(Variant(v & 1, v & 2));
+          EXPECT_LT((e.position - truth.position).norm(), 1e-6)
+              << truth.payload << " " << VariantName(Variant(v & 1, v & 2));
         }
       }
     }
@@ -195,8 +196,8 @@ TEST(PositionEstimatorTest, PayloadsOutsideTheSchemaAreCounted) {
 TEST(PositionEstimatorTest, EveryPnpMethodRuns) {
   testing::SyntheticScene scene = YardScene(30);
   const auto frames = testing::SyntheticDetections(scene);
-  for (PnpMethod pnp : {PnpMethod::kEpnp, PnpMethod::kIppe, PnpMethod::kIppeSquare, PnpMethod::kSqpnp,
-                        PnpMethod::kIterative}) {
+  for (PnpMethod pnp :
+       {PnpMethod::kEpnp, PnpMethod::kIppe, PnpMethod::kIppeSquare, PnpMethod::kSqpnp, PnpMethod::kIterative}) {
     for (KeypointSet keypoints : {KeypointSet::kQuad, KeypointSet::kDataZone}) {
       const EstimatorOptions options = Variant(true, true, keypoints, pnp);
       const EstimateResult r = EstimatePositions(testing::SyntheticHeader(scene), frames, options);

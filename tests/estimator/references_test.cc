@@ -12,9 +12,9 @@
 #include <Eigen/Geometry>
 
 #include "core/error.h"
-#include "estimator/drone_pose.h"
-#include "estimator/site_map.h"
-#include "synthetic_detections.h"
+#include "estimator/pose/drone_pose.h"
+#include "estimator/pose/site_map.h"
+#include "tests/support/synthetic_detections.h"
 
 namespace yardstick {
 namespace {
@@ -46,7 +46,8 @@ void Jitter(CodeDetection& code, double sigma, std::mt19937_64& rng) {
 
 TEST(ReferencesTest, AllReferencesSolveOnePoseFromEveryGroundCode) {
   const Pose T_world_camera = testing::LookAt({0.9, 0.3, 1.3}, {-0.4, 0.0, 0.0});
-  const std::vector<GroundPayload> grounds = {Ground("0", 0, 0, 0), Ground("1", -600, 350, 30), Ground("2", -500, -400, 300)};
+  const std::vector<GroundPayload> grounds = {Ground("0", 0, 0, 0), Ground("1", -600, 350, 30),
+                                              Ground("2", -500, -400, 300)};
   ReferenceOptions all;
   all.all_references = true;
   double error_one = 0.0, error_all = 0.0;
@@ -125,18 +126,19 @@ TEST(ReferencesTest, SiteMapGivesAWallCodeItsPose) {
   frame.codes = {wall_code};
   ReferenceOptions with_map;
   with_map.site_map["W1"] = SiteReference{T_world_wall, 0.25};
-  const FramePose mapped =
-      EstimateFramePose(frame, ClassifyCodes(frame), Camera(), KeypointSet::kDataZone, PnpMethod::kIppe, false, with_map);
+  const FramePose mapped = EstimateFramePose(frame, ClassifyCodes(frame), Camera(), KeypointSet::kDataZone,
+                                             PnpMethod::kIppe, false, with_map);
   ASSERT_EQ(mapped.status, FramePoseStatus::kOk);
   EXPECT_LT((mapped.drone_position - T_world_camera.translation()).norm(), 1e-9);
-  const FramePose unmapped = EstimateFramePose(frame, ClassifyCodes(frame), Camera(), KeypointSet::kDataZone, PnpMethod::kIppe);
+  const FramePose unmapped =
+      EstimateFramePose(frame, ClassifyCodes(frame), Camera(), KeypointSet::kDataZone, PnpMethod::kIppe);
   ASSERT_EQ(unmapped.status, FramePoseStatus::kOk);
   EXPECT_GT((unmapped.drone_position - T_world_camera.translation()).norm(), 0.2);  // 0.47 m
   // The wall code and a floor code together are not coplanar: SQPnP solves them, still exactly.
   frame.codes = {wall_code, floor_code};
   with_map.all_references = true;
-  const FramePose joint =
-      EstimateFramePose(frame, ClassifyCodes(frame), Camera(), KeypointSet::kDataZone, PnpMethod::kIppe, true, with_map);
+  const FramePose joint = EstimateFramePose(frame, ClassifyCodes(frame), Camera(), KeypointSet::kDataZone,
+                                            PnpMethod::kIppe, true, with_map);
   ASSERT_EQ(joint.status, FramePoseStatus::kOk);
   EXPECT_EQ(joint.references, 2);
   EXPECT_FALSE(joint.has_alternative);
@@ -160,7 +162,8 @@ class SiteMapFileTest : public ::testing::Test {
 TEST_F(SiteMapFileTest, ReadsReferencesAndNamesBadFields) {
   const std::string identity = "[[1,0,0,2],[0,1,0,0],[0,0,1,1],[0,0,0,1]]";
   const SiteMap map = ReadSiteMap(Write(R"({"format": "yardstick-site-map", "version": 1, "references": [
-      {"id": "W1", "side_m": 0.25, "T_world_marker": )" + identity + "}]}"));
+      {"id": "W1", "side_m": 0.25, "T_world_marker": )" +
+                                        identity + "}]}"));
   ASSERT_EQ(map.size(), 1u);
   EXPECT_DOUBLE_EQ(map.at("W1").side_m, 0.25);
   EXPECT_DOUBLE_EQ(map.at("W1").T_world_marker.translation().x(), 2.0);
@@ -173,21 +176,25 @@ TEST_F(SiteMapFileTest, ReadsReferencesAndNamesBadFields) {
     return std::string("no error");
   };
   EXPECT_NE(message(R"({"format": "other", "references": []})").find("format"), std::string::npos);
-  EXPECT_NE(message(R"({"format": "yardstick-site-map", "references": [{"id": "w-1", "side_m": 0.2, "T_world_marker": )" +
-                    identity + "}]}")
-                .find("references[0].id"),
-            std::string::npos);
+  EXPECT_NE(
+      message(R"({"format": "yardstick-site-map", "references": [{"id": "w-1", "side_m": 0.2, "T_world_marker": )" +
+              identity + "}]}")
+          .find("references[0].id"),
+      std::string::npos);
   EXPECT_NE(message(R"({"format": "yardstick-site-map", "references": [{"id": "W1", "side_m": -1, "T_world_marker": )" +
                     identity + "}]}")
                 .find("side_m"),
             std::string::npos);
-  EXPECT_NE(message(R"({"format": "yardstick-site-map", "references": [{"id": "W1", "side_m": 0.2, "T_world_marker": [[2,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]}]})")
-                .find("T_world_marker"),
-            std::string::npos);
-  EXPECT_NE(message(R"({"format": "yardstick-site-map", "references": [{"id": "W1", "side_m": 0.2, "T_world_marker": )" +
-                    identity + R"(}, {"id": "W1", "side_m": 0.2, "T_world_marker": )" + identity + "}]}")
-                .find("twice"),
-            std::string::npos);
+  EXPECT_NE(
+      message(
+          R"({"format": "yardstick-site-map", "references": [{"id": "W1", "side_m": 0.2, "T_world_marker": [[2,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]}]})")
+          .find("T_world_marker"),
+      std::string::npos);
+  EXPECT_NE(
+      message(R"({"format": "yardstick-site-map", "references": [{"id": "W1", "side_m": 0.2, "T_world_marker": )" +
+              identity + R"(}, {"id": "W1", "side_m": 0.2, "T_world_marker": )" + identity + "}]}")
+          .find("twice"),
+      std::string::npos);
 }
 
 }  // namespace

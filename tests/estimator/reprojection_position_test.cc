@@ -10,8 +10,8 @@
 #include <Eigen/Geometry>
 
 #include "core/camera.h"
-#include "estimator/reprojection_position.h"
-#include "synthetic_detections.h"
+#include "estimator/position/reprojection_position.h"
+#include "tests/support/synthetic_detections.h"
 
 namespace yardstick {
 namespace {
@@ -48,7 +48,8 @@ double Coverage(PoseErrors errors, const ReprojectionPositionOptions& options) {
       const Eigen::Matrix<double, 6, 1> delta = errors == PoseErrors::kShared ? shared : draw();
       const Eigen::Vector3d w = delta.head<3>();
       Pose estimated = T_camera_world;
-      if (w.norm() > 0.0) estimated.linear() = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix() * T_camera_world.linear();
+      if (w.norm() > 0.0)
+        estimated.linear() = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix() * T_camera_world.linear();
       estimated.translation() += delta.tail<3>();
       PositionObservation o;
       o.T_camera_world = estimated;

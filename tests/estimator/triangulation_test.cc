@@ -1,4 +1,4 @@
-#include "estimator/triangulation.h"
+#include "estimator/position/triangulation.h"
 
 #include <gtest/gtest.h>
 
@@ -72,7 +72,7 @@ TEST(TriangulationTest, SinWeightedMeanNormalisedToOne) {
 TEST(TriangulationTest, InvalidPairsAreLeftOutOfTheMean) {
   std::vector<Ray> rays = ThreeRays();
   rays.push_back(MakeRay({-5, 0, 0}, {1, 0, 0}));  // parallel to ray 0 (and collinear)
-  rays.push_back(rays[1]);                          // same origin as ray 1
+  rays.push_back(rays[1]);                         // same origin as ray 1
   TriangulationOptions options;
   options.weighted = false;
   const TriangulationResult r = TriangulateRays(rays, options);

@@ -1,9 +1,6 @@
 yardstick_add_test(eval_test
   SOURCES regression_check_test.cc score_test.cc segmentation_metrics_test.cc plot_canvas_test.cc report_plots_test.cc
-    ${PROJECT_SOURCE_DIR}/tests/estimator/synthetic_detections.cc
-  LIBS yardstick::eval yardstick::core yardstick::detector opencv_imgproc opencv_imgcodecs)
-# The report plot tests build their detections with the estimator tests' synthetic scenes.
-target_include_directories(eval_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/estimator)
+  LIBS yardstick::testing yardstick::eval yardstick::core yardstick::detector opencv_imgproc opencv_imgcodecs)
 # The segmentation test runs `yardstick generate` and `yardstick eval segmentation`.
 add_dependencies(eval_test yardstick)
 

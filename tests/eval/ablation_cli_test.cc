@@ -2,7 +2,7 @@
 // the PNG plots are written, the same run gives the same bytes, bad input writes nothing.
 #include <gtest/gtest.h>
 
-#include "tests/cli_runner.h"
+#include "tests/support/cli_runner.h"
 
 #include <unistd.h>
 
@@ -36,8 +36,12 @@ fs::path AblationCliTest::root_, AblationCliTest::run_;
 
 TEST_F(AblationCliTest, WritesTablesAndPlotsDeterministically) {
   const fs::path a = root_ / "a", b = root_ / "b";
-  ASSERT_EQ(RunYardstick("eval ablation --quiet --jobs 1 --pnp epnp,ippe --run " + run_.string() + " --out " + a.string()), 0);
-  ASSERT_EQ(RunYardstick("eval ablation --quiet --jobs 2 --pnp epnp,ippe --run " + run_.string() + " --out " + b.string()), 0);
+  ASSERT_EQ(
+      RunYardstick("eval ablation --quiet --jobs 1 --pnp epnp,ippe --run " + run_.string() + " --out " + a.string()),
+      0);
+  ASSERT_EQ(
+      RunYardstick("eval ablation --quiet --jobs 2 --pnp epnp,ippe --run " + run_.string() + " --out " + b.string()),
+      0);
   for (const char* name : {"ablation.md", "ablation.csv", "ablation.json", "detections_0.jsonl"}) {
     EXPECT_TRUE(fs::exists(a / name)) << name;
   }

@@ -118,7 +118,8 @@ TEST(PlotPalette, CyclesThroughDistinctColours) {
 }
 
 cv::Mat Decode(const std::vector<uint8_t>& png) {
-  return cv::imdecode(cv::Mat(1, static_cast<int>(png.size()), CV_8UC1, const_cast<uint8_t*>(png.data())), cv::IMREAD_COLOR);
+  return cv::imdecode(cv::Mat(1, static_cast<int>(png.size()), CV_8UC1, const_cast<uint8_t*>(png.data())),
+                      cv::IMREAD_COLOR);
 }
 
 // Pixels close to the series colour (BGR) in a region.

@@ -8,8 +8,13 @@ namespace yardstick {
 namespace {
 
 Json Report(double mean, int located) {
-  return {{"cells", Json::array({{{"variant", "proposed"}, {"keypoints", "datazone"}, {"pnp", "ippe"}, {"mean_m", mean},
-                                  {"sd_m", 0.05}, {"median_m", 0.1}, {"located", located}}})}};
+  return {{"cells", Json::array({{{"variant", "proposed"},
+                                  {"keypoints", "datazone"},
+                                  {"pnp", "ippe"},
+                                  {"mean_m", mean},
+                                  {"sd_m", 0.05},
+                                  {"median_m", 0.1},
+                                  {"located", located}}})}};
 }
 
 TEST(RegressionCheckTest, BaselineOfTheSameReportPasses) {
@@ -45,8 +50,9 @@ TEST(RegressionCheckTest, MissingFiguresRegressAndTolerancesAreKept) {
 }
 
 TEST(RegressionCheckTest, BeyondPaperRowsAreFigures) {
-  const Json report = {{"cells", Json::array()},
-                       {"beyond_paper", {{{"key", "best"}, {"mean_m", 0.0016}, {"sd_m", 0.001}, {"median_m", 0.001}, {"located", 50}}}}};
+  const Json report = {
+      {"cells", Json::array()},
+      {"beyond_paper", {{{"key", "best"}, {"mean_m", 0.0016}, {"sd_m", 0.001}, {"median_m", 0.001}, {"located", 50}}}}};
   const auto figures = AblationFigures(report);
   ASSERT_EQ(figures.size(), 4u);
   EXPECT_EQ(figures[0].first, "beyond/best/mean_m");

@@ -10,7 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "eval/pair_errors.h"
-#include "synthetic_detections.h"
+#include "tests/support/synthetic_detections.h"
 
 namespace yardstick {
 namespace {
@@ -60,7 +60,8 @@ std::vector<TumPose> Trajectory(const testing::SyntheticScene& scene) {
 }
 
 cv::Mat Decode(const std::vector<uint8_t>& png) {
-  return cv::imdecode(cv::Mat(1, static_cast<int>(png.size()), CV_8UC1, const_cast<uint8_t*>(png.data())), cv::IMREAD_COLOR);
+  return cv::imdecode(cv::Mat(1, static_cast<int>(png.size()), CV_8UC1, const_cast<uint8_t*>(png.data())),
+                      cv::IMREAD_COLOR);
 }
 
 // Share of pixels that are not white: a plot with its data drawn is well above an empty frame.
@@ -152,7 +153,8 @@ TEST(ReportPlots, AblationPlotsAreNamedPngsWithData) {
   // Two runs: a trajectory per run, named after the run folders (a repeated name gets its index).
   runs.push_back(MakeRun(scene, "/elsewhere/run_a"));
   runs.push_back(MakeRun(scene, "weird name!"));
-  const std::vector<ReportPlot> several = AblationPlots(runs, {Trajectory(scene), {}, {}}, RunAblation(runs, options), options);
+  const std::vector<ReportPlot> several =
+      AblationPlots(runs, {Trajectory(scene), {}, {}}, RunAblation(runs, options), options);
   ASSERT_EQ(several.size(), 5u);
   EXPECT_EQ(several[2].file_name, "trajectory_run_a.png");
   EXPECT_EQ(several[3].file_name, "trajectory_run_a_1.png");
@@ -162,11 +164,22 @@ TEST(ReportPlots, AblationPlotsAreNamedPngsWithData) {
 
 Json Row(int trial, int cell, const std::string& noise, const std::string& blur, const std::string& pnp, double mean,
          int located) {
-  return {{"trial", trial},       {"trials_total", 8},   {"cell", cell},    {"repeat", trial % 2},
+  return {{"trial", trial},
+          {"trials_total", 8},
+          {"cell", cell},
+          {"repeat", trial % 2},
           {"params", {{"sensor.noise_sigma", noise}, {"sensor.motion_blur_subframes", blur}}},
-          {"seed", trial},        {"keypoints", "datazone"}, {"pnp", pnp}, {"frames", 12},
-          {"frames_with_pose", 12}, {"codes", 10},        {"located", located}, {"mean_m", mean},
-          {"sd_m", 0.0},          {"median_m", mean},    {"max_m", mean}};
+          {"seed", trial},
+          {"keypoints", "datazone"},
+          {"pnp", pnp},
+          {"frames", 12},
+          {"frames_with_pose", 12},
+          {"codes", 10},
+          {"located", located},
+          {"mean_m", mean},
+          {"sd_m", 0.0},
+          {"median_m", mean},
+          {"max_m", mean}};
 }
 
 TEST(ReportPlots, SweepPlotsOnePerParameter) {
@@ -193,7 +206,8 @@ TEST(ReportPlots, SweepPlotsOnePerParameter) {
   }
   EXPECT_EQ(SweepPlots(merged)[0].png, plots[0].png);
   // Values that are no numbers are categories.
-  for (Json& row : rows) row["params"]["sensor.noise_sigma"] = row["params"]["sensor.noise_sigma"] == "1" ? "low" : "high";
+  for (Json& row : rows)
+    row["params"]["sensor.noise_sigma"] = row["params"]["sensor.noise_sigma"] == "1" ? "low" : "high";
   EXPECT_FALSE(Decode(SweepPlots(MergeSweepRows(rows))[0].png).empty());
   // Rows of several estimator methods become lines of their own.
   MergedSweep methods = merged;

@@ -18,10 +18,9 @@ TruthMarker Marker(const std::string& id, bool ground, const std::string& payloa
 }
 
 TEST(ScoreTest, OneSamplePerInventoryCode) {
-  const std::vector<TruthMarker> truth = {Marker("G0", true, "YS1:G:0:+0:+0:+0:0:200", {0, 0, 0}),
-                                          Marker("I0", false, "YS1:I:A", {1, 2, 0.5}),
-                                          Marker("I1", false, "YS1:I:B", {3, 0, 1}),
-                                          Marker("I2", false, "YS1:I:C", {0, 4, 1})};
+  const std::vector<TruthMarker> truth = {
+      Marker("G0", true, "YS1:G:0:+0:+0:+0:0:200", {0, 0, 0}), Marker("I0", false, "YS1:I:A", {1, 2, 0.5}),
+      Marker("I1", false, "YS1:I:B", {3, 0, 1}), Marker("I2", false, "YS1:I:C", {0, 4, 1})};
   const auto at = [](const char* payload, const char* status, Eigen::Vector3d p) {
     EstimatedPosition e;
     e.payload = payload;
@@ -30,7 +29,8 @@ TEST(ScoreTest, OneSamplePerInventoryCode) {
     return e;
   };
   const std::vector<EstimatedPosition> estimate = {at("YS1:I:A", "ok", {1, 2, 0.8}), at("YS1:I:B", "ok", {3, 0.4, 1}),
-                                                   at("YS1:I:C", "no_cluster", {9, 9, 9}), at("YS1:I:Z", "ok", {0, 0, 0})};
+                                                   at("YS1:I:C", "no_cluster", {9, 9, 9}),
+                                                   at("YS1:I:Z", "ok", {0, 0, 0})};
   const ScoreReport report = ScoreEstimate(truth, estimate);
   ASSERT_EQ(report.codes.size(), 3u);
   EXPECT_NEAR(*report.codes[0].error_m, 0.3, 1e-12);

@@ -2,7 +2,7 @@
 // a tiny generated dataset through `yardstick eval segmentation`.
 #include <gtest/gtest.h>
 
-#include "tests/cli_runner.h"
+#include "tests/support/cli_runner.h"
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -121,8 +121,8 @@ TEST(SegmentationReport, Table1LayoutWithPaperRow) {
 class TempDir : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("yardstick_seg_" + std::to_string(::getpid()) + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    root_ = fs::temp_directory_path() / ("yardstick_seg_" + std::to_string(::getpid()) + "_" +
+                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(root_);
     fs::create_directories(root_);
   }
@@ -190,7 +190,8 @@ TEST_F(RunFolderSegmentation, MalformedInputIsInputError) {
   SegmentationEvalOptions options;
   options.quiet = true;
   const auto oracle = MakeSegmenter("oracle", run_);
-  std::ofstream(run_ / "frames.jsonl") << R"({"frame":0,"markers":[{"id":"NOPE","in_image":true,"side_px":99}]})" << "\n";
+  std::ofstream(run_ / "frames.jsonl") << R"({"frame":0,"markers":[{"id":"NOPE","in_image":true,"side_px":99}]})"
+                                       << "\n";
   EXPECT_THROW(EvaluateRunSegmentation(run_, *oracle, options), InputError);
   fs::remove(run_ / "markers.json");
   EXPECT_THROW(EvaluateRunSegmentation(run_, *oracle, options), InputError);
@@ -218,8 +219,8 @@ TEST_F(GeneratedDataset, EndToEnd) {
   EXPECT_LE(o.decoding_rate, 1.0);
 
   const fs::path report = root_ / "report";
-  ASSERT_EQ(RunYardstick("eval segmentation --quiet --dataset " + test.string() + " --segmenter classical --jobs 2 --out " +
-                         report.string()),
+  ASSERT_EQ(RunYardstick("eval segmentation --quiet --dataset " + test.string() +
+                         " --segmenter classical --jobs 2 --out " + report.string()),
             0);
   const Json json = ReadJsonFile(report / "segmentation.json");
   EXPECT_EQ(json["images"].get<int>(), o.images);
@@ -237,8 +238,8 @@ TEST_F(GeneratedDataset, EndToEnd) {
   EXPECT_EQ(RunYardstick("eval segmentation --quiet --dataset " + (root_ / "missing").string() + " --out " +
                          (root_ / "r2").string()),
             2);
-  EXPECT_EQ(RunYardstick("eval segmentation --quiet --dataset " + test.string() + " --run " + test.string() + " --out " +
-                         (root_ / "r3").string()),
+  EXPECT_EQ(RunYardstick("eval segmentation --quiet --dataset " + test.string() + " --run " + test.string() +
+                         " --out " + (root_ / "r3").string()),
             2);
   EXPECT_EQ(RunYardstick("eval segmentation --quiet --dataset " + test.string() + " --stride 0 --out " +
                          (root_ / "r4").string()),

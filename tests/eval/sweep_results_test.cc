@@ -23,7 +23,11 @@ Json Row(int trial, const std::string& method, double mean, int located, int wit
               {"params", {{"sensor.noise_sigma", trial / 2 ? 8 : 1}}},
               {"seed", 100 + trial}};
   if (!method.empty()) row["method"] = method;
-  row.update(Json{{"keypoints", "datazone"}, {"pnp", "ippe"}, {"frames", 12}, {"frames_with_pose", 12}, {"codes", 10},
+  row.update(Json{{"keypoints", "datazone"},
+                  {"pnp", "ippe"},
+                  {"frames", 12},
+                  {"frames_with_pose", 12},
+                  {"codes", 10},
                   {"located", located}});
   if (with_covariance >= 0) {
     row["with_covariance"] = with_covariance;

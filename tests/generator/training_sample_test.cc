@@ -47,9 +47,9 @@ double IoU(const cv::Mat& a, const cv::Mat& b) {
 std::shared_ptr<BackgroundLibrary> TestBackgrounds() {
   // A folder of two procedural images keeps the test independent of installed wallpapers. One
   // folder per test process: ctest runs the tests of this file in parallel processes.
-  const fs::path folder = fs::temp_directory_path() /
-                          ("yardstick_test_backgrounds_" + std::to_string(::getpid()) + "_" +
-                           ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  const fs::path folder =
+      fs::temp_directory_path() / ("yardstick_test_backgrounds_" + std::to_string(::getpid()) + "_" +
+                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
   fs::create_directories(folder);
   for (int i = 0; i < 2; ++i) {
     Rng rng(100 + i);
@@ -89,7 +89,8 @@ TEST(TrainingSampleTest, CodesDecodeAndMasksMatchPolygons) {
       std::array<Eigen::Vector2d, 4> corners;
       for (int k = 0; k < 4; ++k) corners[k] = Eigen::Vector2d(code.corners[k].x, code.corners[k].y);
       const std::vector<DecodedQr> decoded = DecodeQrCodes(RectifySymbol(sample.image, corners));
-      if (decoded.size() == 1 && decoded[0].text == code.payload && decoded[0].ec_level == "H" && decoded[0].modules == 29) {
+      if (decoded.size() == 1 && decoded[0].text == code.payload && decoded[0].ec_level == "H" &&
+          decoded[0].modules == 29) {
         ++decoded_ok;
       }
     }

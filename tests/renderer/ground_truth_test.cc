@@ -52,7 +52,8 @@ TEST(GroundTruthTest, ProjectionMatchesOpenCv) {
   for (const auto& p : MarkerDataZoneInWorld(marker)) points.emplace_back(p.x(), p.y(), p.z());
   cv::Mat rotation, k, d;
   const Eigen::Matrix3d r = T_camera_world.linear();
-  cv::Mat r_cv = (cv::Mat_<double>(3, 3) << r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0), r(2, 1), r(2, 2));
+  cv::Mat r_cv =
+      (cv::Mat_<double>(3, 3) << r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0), r(2, 1), r(2, 2));
   cv::Rodrigues(r_cv, rotation);
   const Eigen::Vector3d t = T_camera_world.translation();
   const cv::Mat translation = (cv::Mat_<double>(3, 1) << t.x(), t.y(), t.z());
@@ -75,7 +76,8 @@ TEST(GroundTruthTest, ProjectionMatchesOpenCv) {
 TEST(GroundTruthTest, SolvePnpOnTheQuadRecoversThePose) {
   const CameraModel camera = DistortedCamera();
   const MarkerSpec marker = WallMarker();
-  for (const Eigen::Vector3d& position : {Eigen::Vector3d(-0.5, 0.2, 1.4), Eigen::Vector3d(0.4, -0.6, 1.0), Eigen::Vector3d(0.9, 0.9, 0.6)}) {
+  for (const Eigen::Vector3d& position :
+       {Eigen::Vector3d(-0.5, 0.2, 1.4), Eigen::Vector3d(0.4, -0.6, 1.0), Eigen::Vector3d(0.9, 0.9, 0.6)}) {
     const Pose T_world_camera = LookAtPose(position, marker.T_world_marker.translation());
     const MarkerView view = ProjectMarker(marker, T_world_camera, camera);
     ASSERT_TRUE(view.in_image);

@@ -38,14 +38,17 @@ TEST(PaperYardTest, EveryInventoryCodeIsCoVisibleWithTheGroundCode) {
       const Pose pose = trajectory.PoseAt(i / scene.fps);
       if (!Readable(ProjectMarker(scene.markers[0], pose, scene.camera))) continue;
       ++ground_frames;
-      for (size_t m = 1; m < scene.markers.size(); ++m) together[m] += Readable(ProjectMarker(scene.markers[m], pose, scene.camera)) ? 1 : 0;
+      for (size_t m = 1; m < scene.markers.size(); ++m)
+        together[m] += Readable(ProjectMarker(scene.markers[m], pose, scene.camera)) ? 1 : 0;
     }
     EXPECT_GE(ground_frames, 250) << "seed " << seed;
     const int fewest = *std::min_element(together.begin() + 1, together.end());
-    EXPECT_GE(fewest, 10) << "seed " << seed << ": some inventory code is readable with the ground code in too few frames";
-    std::printf("paper_yard seed %llu: ground code readable in %d/300 frames; inventory codes co-visible in %d to %d frames\n",
-                static_cast<unsigned long long>(seed), ground_frames, fewest,
-                *std::max_element(together.begin() + 1, together.end()));
+    EXPECT_GE(fewest, 10) << "seed " << seed
+                          << ": some inventory code is readable with the ground code in too few frames";
+    std::printf(
+        "paper_yard seed %llu: ground code readable in %d/300 frames; inventory codes co-visible in %d to %d frames\n",
+        static_cast<unsigned long long>(seed), ground_frames, fewest,
+        *std::max_element(together.begin() + 1, together.end()));
   }
 }
 

@@ -6,16 +6,16 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <map>
 #include <set>
+#include <sstream>
 
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/camera.h"
 #include "core/json_io.h"
-#include "core/qr_decode.h"
 #include "core/pose.h"
+#include "core/qr_decode.h"
 
 namespace fs = std::filesystem;
 
@@ -51,10 +51,17 @@ const std::string kScene = std::string(YARDSTICK_SOURCE_DIR) + "/scenes/test_sma
 
 TEST_F(RenderCliTest, RendersTheSmallSceneTwiceIdentically) {
   std::string output;
-  ASSERT_EQ(RunCli("render --scene " + kScene + " --out " + (dir_ / "a").string() + " --seed 3 --quiet --depth", &output), 0) << output;
-  ASSERT_EQ(RunCli("render --scene " + kScene + " --out " + (dir_ / "b").string() + " --seed 3 --quiet --depth --jobs 2", &output), 0) << output;
+  ASSERT_EQ(
+      RunCli("render --scene " + kScene + " --out " + (dir_ / "a").string() + " --seed 3 --quiet --depth", &output), 0)
+      << output;
+  ASSERT_EQ(
+      RunCli("render --scene " + kScene + " --out " + (dir_ / "b").string() + " --seed 3 --quiet --depth --jobs 2",
+             &output),
+      0)
+      << output;
   EXPECT_EQ(ReadTumFile(dir_ / "a" / "groundtruth.txt").size(), 12u);
-  for (const char* file : {"frames/000005.png", "masks/000005.png", "depth/000005.exr", "frames.jsonl", "markers.json", "scene.yaml", "video.mp4"}) {
+  for (const char* file : {"frames/000005.png", "masks/000005.png", "depth/000005.exr", "frames.jsonl", "markers.json",
+                           "scene.yaml", "video.mp4"}) {
     std::ifstream a(dir_ / "a" / file, std::ios::binary), b(dir_ / "b" / file, std::ios::binary);
     std::stringstream sa, sb;
     sa << a.rdbuf();
@@ -82,8 +89,8 @@ TEST_F(RenderCliTest, BadSceneExitsTwoAndWritesNothing) {
 TEST_F(RenderCliTest, GroundCodeDecodesInThePaperYard) {
   const fs::path out = dir_ / "yard";
   std::string output;
-  ASSERT_EQ(RunCli("render --scene " + std::string(YARDSTICK_SOURCE_DIR) + "/scenes/paper_yard.yaml --out " + out.string() +
-                       " --frames 4 --seed 3 --quiet --no-video",
+  ASSERT_EQ(RunCli("render --scene " + std::string(YARDSTICK_SOURCE_DIR) + "/scenes/paper_yard.yaml --out " +
+                       out.string() + " --frames 4 --seed 3 --quiet --no-video",
                    &output),
             0)
       << output;
@@ -107,9 +114,11 @@ TEST_F(RenderCliTest, GroundCodeDecodesInThePaperYard) {
       const Json& marker = marker_of.at(seen["id"].get<std::string>());
       for (const char* key : {"quad", "datazone"}) {
         for (int k = 0; k < 4; ++k) {
-          const Eigen::Vector3d world(marker[key][k][0].get<double>(), marker[key][k][1].get<double>(), marker[key][k][2].get<double>());
+          const Eigen::Vector3d world(marker[key][k][0].get<double>(), marker[key][k][1].get<double>(),
+                                      marker[key][k][2].get<double>());
           const Eigen::Vector2d pixel = camera.Project(T_camera_world * world);
-          worst_px = std::max(worst_px, (pixel - Eigen::Vector2d(seen[key][k][0].get<double>(), seen[key][k][1].get<double>())).norm());
+          worst_px = std::max(
+              worst_px, (pixel - Eigen::Vector2d(seen[key][k][0].get<double>(), seen[key][k][1].get<double>())).norm());
         }
       }
     }
@@ -118,7 +127,9 @@ TEST_F(RenderCliTest, GroundCodeDecodesInThePaperYard) {
     const cv::Mat image = cv::imread((out / "frames" / name).string(), cv::IMREAD_COLOR);
     ASSERT_FALSE(image.empty());
     for (const Json& seen : record["markers"]) {
-      if (!seen["in_image"].get<bool>() || seen["side_px"].get<double>() < 60.0 || seen["visible_fraction"].get<double>() < 0.99) continue;
+      if (!seen["in_image"].get<bool>() || seen["side_px"].get<double>() < 60.0 ||
+          seen["visible_fraction"].get<double>() < 0.99)
+        continue;
       // Decode a crop around the ground-truth quad with room for the quiet zone, as the
       // estimator does after segmentation (ZXing finds few of many codes in a whole frame).
       double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
@@ -133,7 +144,8 @@ TEST_F(RenderCliTest, GroundCodeDecodesInThePaperYard) {
                                     cv::Point(static_cast<int>(x1 + margin) + 1, static_cast<int>(y1 + margin) + 1)) &
                            cv::Rect(0, 0, image.cols, image.rows);
       bool ok = false;
-      for (const DecodedQr& qr : DecodeQrCodes(image(box).clone())) ok = ok || qr.text == payload_of[seen["id"].get<std::string>()];
+      for (const DecodedQr& qr : DecodeQrCodes(image(box).clone()))
+        ok = ok || qr.text == payload_of[seen["id"].get<std::string>()];
       if (seen["kind"] == "ground") {
         ++ground_eligible;
         ground_decoded += ok ? 1 : 0;
@@ -143,10 +155,11 @@ TEST_F(RenderCliTest, GroundCodeDecodesInThePaperYard) {
       }
     }
   }
-  std::printf("paper_yard, 4 frames: ground code decoded in %d of %d frames where it spans >= 60 px (%.0f%%); "
-              "inventory codes %d of %d (%.0f%%)\n",
-              ground_decoded, ground_eligible, 100.0 * ground_decoded / std::max(1, ground_eligible), inventory_decoded,
-              inventory_eligible, 100.0 * inventory_decoded / std::max(1, inventory_eligible));
+  std::printf(
+      "paper_yard, 4 frames: ground code decoded in %d of %d frames where it spans >= 60 px (%.0f%%); "
+      "inventory codes %d of %d (%.0f%%)\n",
+      ground_decoded, ground_eligible, 100.0 * ground_decoded / std::max(1, ground_eligible), inventory_decoded,
+      inventory_eligible, 100.0 * inventory_decoded / std::max(1, inventory_eligible));
   EXPECT_LT(worst_px, 1e-6);
   ASSERT_GT(ground_eligible, 0);
   EXPECT_GE(ground_decoded * 2, ground_eligible + 1) << "most frames";

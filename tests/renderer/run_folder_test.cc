@@ -6,11 +6,11 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <thread>
-#include <chrono>
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -33,7 +33,10 @@ namespace {
 
 class QuadRenderer : public FrameRenderer {
  public:
-  explicit QuadRenderer(const Scene& scene) : scene_(scene) { pinhole_ = scene.camera; pinhole_.distortion = {0, 0, 0, 0, 0}; }
+  explicit QuadRenderer(const Scene& scene) : scene_(scene) {
+    pinhole_ = scene.camera;
+    pinhole_.distortion = {0, 0, 0, 0, 0};
+  }
   RenderedView Render(const Pose& T_world_camera, bool with_depth) override {
     RenderedView view;
     const cv::Size size(scene_.camera.width, scene_.camera.height);
@@ -100,9 +103,12 @@ class RunFolderTest : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  Scene MakeScene(const std::string& text = kScene, uint64_t seed = 1) { return ParseSceneYaml(text, dir_ / "scene.yaml", seed); }
+  Scene MakeScene(const std::string& text = kScene, uint64_t seed = 1) {
+    return ParseSceneYaml(text, dir_ / "scene.yaml", seed);
+  }
 
-  RenderRunSummary Render(const Scene& scene, const fs::path& out, int jobs = 1, bool depth = false, bool strict = false) {
+  RenderRunSummary Render(const Scene& scene, const fs::path& out, int jobs = 1, bool depth = false,
+                          bool strict = false) {
     RenderRunOptions options;
     options.folder.out = out;
     options.folder.depth = depth;
@@ -126,8 +132,8 @@ TEST_F(RunFolderTest, GroundTruthFilesAgreeWithEachOther) {
   const fs::path out = dir_ / "run";
   const RenderRunSummary summary = Render(MakeScene(), out, 1, true);
   EXPECT_EQ(summary.frames, 8);
-  for (const char* file : {"camera.yaml", "groundtruth.txt", "frames.jsonl", "markers.json", "scene.yaml", "manifest.json",
-                           "video.mp4", "frames/000007.png", "masks/000007.png", "depth/000007.exr"}) {
+  for (const char* file : {"camera.yaml", "groundtruth.txt", "frames.jsonl", "markers.json", "scene.yaml",
+                           "manifest.json", "video.mp4", "frames/000007.png", "masks/000007.png", "depth/000007.exr"}) {
     EXPECT_TRUE(fs::is_regular_file(out / file)) << file;
   }
   EXPECT_GT(fs::file_size(out / "video.mp4"), 0u);
@@ -160,7 +166,8 @@ TEST_F(RunFolderTest, GroundTruthFilesAgreeWithEachOther) {
       const Json& marker = by_id.at(seen["id"].get<std::string>());
       for (const char* key : {"quad", "datazone"}) {
         for (int k = 0; k < 4; ++k) {
-          const Eigen::Vector3d world(marker[key][k][0].get<double>(), marker[key][k][1].get<double>(), marker[key][k][2].get<double>());
+          const Eigen::Vector3d world(marker[key][k][0].get<double>(), marker[key][k][1].get<double>(),
+                                      marker[key][k][2].get<double>());
           const Eigen::Vector2d pixel = camera.Project(T_camera_world * world);
           EXPECT_NEAR(seen[key][k][0].get<double>(), pixel.x(), 1e-6);
           EXPECT_NEAR(seen[key][k][1].get<double>(), pixel.y(), 1e-6);
@@ -179,7 +186,8 @@ TEST_F(RunFolderTest, GroundTruthFilesAgreeWithEachOther) {
       std::vector<cv::Point3d> object;
       for (const auto& p : QuadCornersInMarker(side)) object.emplace_back(p.x(), p.y(), p.z());
       std::vector<cv::Point2d> image;
-      for (int k = 0; k < 4; ++k) image.emplace_back(seen["quad"][k][0].get<double>(), seen["quad"][k][1].get<double>());
+      for (int k = 0; k < 4; ++k)
+        image.emplace_back(seen["quad"][k][0].get<double>(), seen["quad"][k][1].get<double>());
       const cv::Mat K = (cv::Mat_<double>(3, 3) << camera.fx, 0, camera.cx, 0, camera.fy, camera.cy, 0, 0, 1);
       cv::Mat D(1, 5, CV_64F);
       for (int k = 0; k < 5; ++k) D.at<double>(k) = camera.distortion[k];
@@ -249,7 +257,8 @@ TEST_F(RunFolderTest, FlightWithoutGroundCodeIsHardDataUnlessStrict) {
   EXPECT_THROW(Render(scene, dir_ / "strict", 1, false, true), InputError);
   EXPECT_FALSE(fs::exists(dir_ / "strict"));
   for (const auto& entry : fs::directory_iterator(dir_)) {
-    EXPECT_EQ(entry.path().filename().string().find(".strict"), std::string::npos) << "staging left behind: " << entry.path();
+    EXPECT_EQ(entry.path().filename().string().find(".strict"), std::string::npos)
+        << "staging left behind: " << entry.path();
   }
   const RenderRunSummary summary = Render(scene, dir_ / "lenient");
   EXPECT_EQ(summary.frames_with_ground_code, 0);

@@ -39,7 +39,8 @@ TEST(SceneLayoutTest, FaceMarkerPosesAreRightHandedAndOnTheFace) {
     const Eigen::Vector3d centre = pose.translation();
     const Eigen::Vector3d box_centre(0, 0, size.z() / 2);
     EXPECT_GT((centre - box_centre).dot(n), 0.0) << FaceName(face);
-    EXPECT_NEAR(std::abs((centre - box_centre).dot(n)), (size.cwiseProduct(n.cwiseAbs())).norm() / (face == Face::kTop ? 2.0 : 2.0), 1e-12);
+    EXPECT_NEAR(std::abs((centre - box_centre).dot(n)),
+                (size.cwiseProduct(n.cwiseAbs())).norm() / (face == Face::kTop ? 2.0 : 2.0), 1e-12);
     if (face != Face::kTop) EXPECT_NEAR(pose.linear().col(1).z(), 1.0, 1e-12) << "marker y is up on side faces";
     EXPECT_EQ(ParseFace(FaceName(face)), face);
   }
@@ -49,7 +50,8 @@ TEST(SceneLayoutTest, FaceMarkerPosesAreRightHandedAndOnTheFace) {
 }
 
 TEST(SceneLayoutTest, SameSeedSameYardOtherSeedOtherYard) {
-  const auto a = GenerateLayout(Yard(), 3, {}, {}), b = GenerateLayout(Yard(), 3, {}, {}), c = GenerateLayout(Yard(), 4, {}, {});
+  const auto a = GenerateLayout(Yard(), 3, {}, {}), b = GenerateLayout(Yard(), 3, {}, {}),
+             c = GenerateLayout(Yard(), 4, {}, {});
   ASSERT_EQ(a.size(), 10u);
   ASSERT_EQ(b.size(), 10u);
   double differs = 0.0;

@@ -87,7 +87,8 @@ TEST_F(SceneYamlTest, MinimalSceneResolves) {
 
 TEST_F(SceneYamlTest, GroundPoseIsThePayloads) {
   std::string text = kMinimal;
-  text.replace(text.find("  - position: [0, 0, 0]"), 23, "  - position: [1.2344, -0.5, 0]\n    yaw_deg: 90.2\n    code_id: A7");
+  text.replace(text.find("  - position: [0, 0, 0]"), 23,
+               "  - position: [1.2344, -0.5, 0]\n    yaw_deg: 90.2\n    code_id: A7");
   const Scene scene = Parse(text);
   EXPECT_EQ(scene.markers[0].payload, "YS1:G:A7:+1234:-500:+0:90:200");
   EXPECT_NEAR(scene.markers[0].T_world_marker.translation().x(), 1.234, 1e-12);
@@ -158,7 +159,8 @@ TEST_F(SceneYamlTest, PayloadTooLongNamesLineFieldAndValue) {
   text.replace(text.find("\"BOX-1\""), 7, "\"A-VERY-LONG-INVENTORY-ITEM-NAME-2024\"");
   const std::string message = ErrorOf(text);
   EXPECT_NE(message.find("scene.yaml:11:"), std::string::npos) << message;
-  EXPECT_NE(message.find("objects[0].codes[0].item = 'A-VERY-LONG-INVENTORY-ITEM-NAME-2024'"), std::string::npos) << message;
+  EXPECT_NE(message.find("objects[0].codes[0].item = 'A-VERY-LONG-INVENTORY-ITEM-NAME-2024'"), std::string::npos)
+      << message;
 }
 
 TEST_F(SceneYamlTest, GroundIdTooLongIsNamed) {
@@ -178,7 +180,8 @@ TEST_F(SceneYamlTest, CodeLargerThanFaceIsRefused) {
 
 TEST_F(SceneYamlTest, DuplicatePayloadIsRefused) {
   std::string text = kMinimal;
-  text.replace(text.find("        face: \"+x\""), 18, "        face: \"+x\"\n      - item: \"BOX-1\"\n        face: \"-x\"");
+  text.replace(text.find("        face: \"+x\""), 18,
+               "        face: \"+x\"\n      - item: \"BOX-1\"\n        face: \"-x\"");
   const std::string message = ErrorOf(text);
   EXPECT_NE(message.find("same payload"), std::string::npos) << message;
 }

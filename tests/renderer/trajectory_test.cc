@@ -53,7 +53,8 @@ TEST(TrajectoryTest, SlerpsRotationAtConstantRate) {
 }
 
 TEST(TrajectoryTest, PositionIsSmoothAcrossKeyframes) {
-  const Trajectory trajectory({{0.0, At({0, 0, 1}, 0)}, {1.0, At({1, 1, 1}, 0)}, {2.0, At({2, 0, 1}, 0)}, {3.0, At({3, 1, 1}, 0)}});
+  const Trajectory trajectory(
+      {{0.0, At({0, 0, 1}, 0)}, {1.0, At({1, 1, 1}, 0)}, {2.0, At({2, 0, 1}, 0)}, {3.0, At({3, 1, 1}, 0)}});
   const double h = 1e-6;
   for (double t : {1.0, 2.0}) {
     const Eigen::Vector3d left = (trajectory.PoseAt(t).translation() - trajectory.PoseAt(t - h).translation()) / h;
@@ -116,7 +117,8 @@ TEST(TrajectoryTest, LineBySpeedAndWaypointsByLegs) {
 
   TrajectorySpec waypoints;
   waypoints.type = TrajectoryType::kWaypoints;
-  waypoints.waypoints = {{{0, 0, 1}, {Eigen::Vector3d(5, 0, 0), {}, 0}, 1.0, 0.5}, {{0, 3, 1}, {Eigen::Vector3d(5, 0, 0), {}, 0}, 1.5, 0.0}};
+  waypoints.waypoints = {{{0, 0, 1}, {Eigen::Vector3d(5, 0, 0), {}, 0}, 1.0, 0.5},
+                         {{0, 3, 1}, {Eigen::Vector3d(5, 0, 0), {}, 0}, 1.5, 0.0}};
   const std::vector<TrajectoryKeyframe> keys = BuildTrajectoryKeyframes(waypoints, 0);
   ASSERT_EQ(keys.size(), 3u);  // hover adds a keyframe
   EXPECT_NEAR(keys[1].time_s, 0.5, 1e-12);
@@ -146,7 +148,8 @@ TEST(TrajectoryTest, JitterIsSeededAndBounded) {
   spec.duration_s = 4.0;
   spec.jitter.hover_wobble_m = 0.03;
   spec.jitter.yaw_noise_deg = 1.0;
-  const auto a = BuildTrajectoryKeyframes(spec, 7), b = BuildTrajectoryKeyframes(spec, 7), c = BuildTrajectoryKeyframes(spec, 8);
+  const auto a = BuildTrajectoryKeyframes(spec, 7), b = BuildTrajectoryKeyframes(spec, 7),
+             c = BuildTrajectoryKeyframes(spec, 8);
   ASSERT_EQ(a.size(), b.size());
   double differs = 0.0;
   for (size_t i = 0; i < a.size(); ++i) {

@@ -26,13 +26,9 @@ TEST_P(ShippedAsset, LoadsWithTexturesAndZUpBounds) {
 INSTANTIATE_TEST_SUITE_P(Assets, ShippedAsset,
                          ::testing::Values("carton.obj", "pallet.obj", "drum.obj", "stacked_load.obj"));
 
-TEST(MeshLoader, StackedLoadHasWoodAndCardboard) {
-  EXPECT_EQ(LoadMesh(kAssets / "stacked_load.obj").parts.size(), 2u);
-}
+TEST(MeshLoader, StackedLoadHasWoodAndCardboard) { EXPECT_EQ(LoadMesh(kAssets / "stacked_load.obj").parts.size(), 2u); }
 
-TEST(MeshLoader, MissingFileIsInputError) {
-  EXPECT_THROW(LoadMesh(kAssets / "no_such_mesh.obj"), InputError);
-}
+TEST(MeshLoader, MissingFileIsInputError) { EXPECT_THROW(LoadMesh(kAssets / "no_such_mesh.obj"), InputError); }
 
 TEST(MeshLoader, AssetToObjectFitsSizeWithBaseCentreAtOrigin) {
   const Eigen::AlignedBox3d bounds(Eigen::Vector3d(1, 2, 3), Eigen::Vector3d(3, 6, 4));

@@ -62,7 +62,8 @@ double IoU(const cv::Mat& a, const cv::Mat& b) {
 // Corners of the mask's quadrilateral: edge points are midpoints between 4-neighbour pixel
 // pairs that straddle the boundary (unbiased for the true edge), grouped by the side of a rough
 // polygon they lie nearest, fitted with lines, and adjacent lines intersected.
-std::array<Eigen::Vector2d, 4> MeasureCornersFromMask(const cv::Mat& binary, const std::array<Eigen::Vector2d, 4>& rough) {
+std::array<Eigen::Vector2d, 4> MeasureCornersFromMask(const cv::Mat& binary,
+                                                      const std::array<Eigen::Vector2d, 4>& rough) {
   std::array<std::vector<cv::Point2f>, 4> side_points;
   const auto add = [&](double x, double y) {
     int best = -1;
@@ -152,7 +153,7 @@ TEST(RenderGroundTruth, DepthIsCameraZ) {
   const Eigen::Vector3d normal = T_camera_world.linear() * Eigen::Vector3d::UnitZ();
   const Eigen::Vector3d origin = T_camera_world.translation();
   for (const Eigen::Vector2i& pixel : {Eigen::Vector2i(std::lround(centre.x()), std::lround(centre.y())),
-                                      Eigen::Vector2i(std::lround(centre.x()) + 9, std::lround(centre.y()) - 6)}) {
+                                       Eigen::Vector2i(std::lround(centre.x()) + 9, std::lround(centre.y()) - 6)}) {
     const Eigen::Vector3d ray = scene.camera.PixelToRay(pixel.cast<double>());
     const double z = normal.dot(origin) / normal.dot(ray);  // ray (x, y, 1) scaled to the plane
     EXPECT_NEAR(view.depth.at<float>(pixel.y(), pixel.x()), z, 1e-4 * z);

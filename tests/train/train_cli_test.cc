@@ -14,9 +14,9 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/json_io.h"
-#include "estimator/onnx_segmenter.h"
-#include "estimator/segmenter.h"
-#include "tests/cli_runner.h"
+#include "detector/onnx_segmenter.h"
+#include "detector/segmenter.h"
+#include "tests/support/cli_runner.h"
 
 namespace fs = std::filesystem;
 
@@ -88,7 +88,8 @@ TEST_F(TrainCliTest, FewStepsLowerTheLossAndExportRunsInCvDnn) {
 
   // --export-only rewrites the inference settings of the sidecar, leaving the weights alone;
   // the C++ segmenter reads them back.
-  ASSERT_EQ(RunYardstick("train --export-only --out " + model.string() + " --test-time-views 4 --min-component-px 10"), 0);
+  ASSERT_EQ(RunYardstick("train --export-only --out " + model.string() + " --test-time-views 4 --min-component-px 10"),
+            0);
   const Json exported = ReadJsonFile(model.string() + ".json");
   EXPECT_EQ(exported["test_time_views"], 4);
   EXPECT_EQ(exported["min_component_px"], 10);
@@ -104,8 +105,10 @@ TEST_F(TrainCliTest, FewStepsLowerTheLossAndExportRunsInCvDnn) {
   // --init into a deeper net keeps the shared tensors and starts only the new level fresh;
   // another width shares nothing and is refused.
   const fs::path deeper = root_ / "deeper";
-  const std::string init = "train --dataset " + ds.string() + " --arch unet --seed 4 --threads 2 --crop 128"
-                           " --batch 4 --log-every 1 --val-images 1 --steps 2 --init " + model.string() + ".ckpt --out ";
+  const std::string init = "train --dataset " + ds.string() +
+                           " --arch unet --seed 4 --threads 2 --crop 128"
+                           " --batch 4 --log-every 1 --val-images 1 --steps 2 --init " +
+                           model.string() + ".ckpt --out ";
   ASSERT_EQ(RunYardstickLogged(init + deeper.string() + " --width 4 --depth 3", log), 0) << ReadText(log);
   const Json deeper_sidecar = ReadJsonFile(deeper.string() + ".json");
   const Json& from = deeper_sidecar["initialised_from"];

@@ -1,0 +1,69 @@
+#include "detector/front_half.h"
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "core/error.h"
+#include "core/progress.h"
+#include "detector/code_reader.h"
+#include "detector/quad_fit.h"
+
+namespace yardstick {
+
+void FrontHalfOptions::Check() const {
+  if (jobs < 0) throw InputError("--jobs = " + std::to_string(jobs) + ": must be 0 (all cores) or more");
+}
+
+FrameDetections DetectCodes(const Frame& frame, const Segmenter& segmenter) {
+  FrameDetections detections;
+  detections.frame_index = frame.index;
+  detections.timestamp_s = frame.timestamp_s;
+  const cv::Mat mask = segmenter.Segment(frame);
+  cv::Mat gray;
+  if (frame.image.channels() == 3) {
+    cv::cvtColor(frame.image, gray, cv::COLOR_BGR2GRAY);
+  } else {
+    gray = frame.image;
+  }
+  const QuadFitResult quads = FitQuads(mask);
+  detections.candidates = static_cast<int>(quads.quads.size()) + quads.rejected_not_quad;
+  for (const ImageQuad& quad : quads.quads) {
+    if (std::optional<CodeDetection> code = ReadCode(gray, quad)) detections.codes.push_back(std::move(*code));
+  }
+  return detections;
+}
+
+std::vector<FrameDetections> RunFrontHalf(FrameSource& source, const Segmenter& segmenter,
+                                          const FrontHalfOptions& options) {
+  options.Check();
+  std::vector<FrameDetections> all;
+  tbb::task_arena arena(options.jobs > 0 ? options.jobs : tbb::task_arena::automatic);
+  const int batch_size = 2 * arena.max_concurrency();
+  Progress progress("detect", source.frame_count().value_or(0), options.quiet);
+  bool more = true;
+  while (more) {
+    std::vector<Frame> batch;
+    while (static_cast<int>(batch.size()) < batch_size) {
+      Frame frame;
+      if (!source.Next(&frame)) {
+        more = false;
+        break;
+      }
+      batch.push_back(std::move(frame));
+    }
+    std::vector<FrameDetections> results(batch.size());
+    arena.execute([&] {
+      tbb::parallel_for(size_t{0}, batch.size(), [&](size_t i) {
+        results[i] = DetectCodes(batch[i], segmenter);
+        progress.Advance();
+      });
+    });
+    for (auto& r : results) all.push_back(std::move(r));
+  }
+  progress.Finish();
+  return all;
+}
+
+}  // namespace yardstick

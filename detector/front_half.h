@@ -1,0 +1,23 @@
+#pragma once
+
+#include "core/frame_source.h"
+#include "detector/segmenter.h"
+#include "estimator/detection.h"
+
+namespace yardstick {
+
+// Segment -> fit quads -> rectify and decode -> orient -> data-zone points, for one frame.
+FrameDetections DetectCodes(const Frame& frame, const Segmenter& segmenter);
+
+struct FrontHalfOptions {
+  int jobs = 0;  // 0 = all cores; results do not depend on it
+  bool quiet = false;
+  void Check() const;
+};
+
+// Every frame of the source, in order. Frames are read on one thread and processed in
+// parallel batches.
+std::vector<FrameDetections> RunFrontHalf(FrameSource& source, const Segmenter& segmenter,
+                                          const FrontHalfOptions& options);
+
+}  // namespace yardstick

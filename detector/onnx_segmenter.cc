@@ -1,0 +1,281 @@
+#include "detector/onnx_segmenter.h"
+
+#include <fstream>
+#include <iterator>
+#include <mutex>
+#include <vector>
+
+#include <opencv2/dnn.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/error.h"
+#include "core/json_io.h"
+#include "detector/dihedral_views.h"
+
+namespace fs = std::filesystem;
+
+namespace yardstick {
+
+void OnnxSegmenterOptions::Check() const {
+  if (channels != 1 && channels != 3)
+    throw InputError(name + ": input channels " + std::to_string(channels) + ": expected 1 or 3");
+  if (!(scale > 0)) throw InputError(name + ": input scale must be > 0");
+  if (multiple < 1) throw InputError(name + ": input multiple " + std::to_string(multiple) + ": must be >= 1");
+  if (!(threshold > 0 && threshold < 1))
+    throw InputError(name + ": threshold " + std::to_string(threshold) + ": expected (0, 1)");
+  if (max_side < 0) throw InputError(name + ": max_side " + std::to_string(max_side) + ": must be >= 0");
+  if (min_component_px < 0) {
+    throw InputError(name + ": min_component_px " + std::to_string(min_component_px) + ": must be >= 0");
+  }
+  if (test_time_views < 1 || test_time_views > kDihedralViews) {
+    throw InputError(name + ": test_time_views " + std::to_string(test_time_views) + ": expected 1 to " +
+                     std::to_string(kDihedralViews));
+  }
+}
+
+namespace {
+
+// Field `key` of `object`, or InputError naming file and field.
+const Json& Field(const Json& object, const char* key, const fs::path& file, const std::string& where = "") {
+  if (!object.is_object() || !object.contains(key)) {
+    throw InputError("'" + file.string() + "': missing field '" + where + key + "'");
+  }
+  return object.at(key);
+}
+
+double Number(const Json& object, const char* key, const fs::path& file, const std::string& where = "") {
+  const Json& v = Field(object, key, file, where);
+  if (!v.is_number()) throw InputError("'" + file.string() + "': field '" + where + key + "' must be a number");
+  return v.get<double>();
+}
+
+int Integer(const Json& object, const char* key, const fs::path& file, const std::string& where = "") {
+  const Json& v = Field(object, key, file, where);
+  if (!v.is_number_integer())
+    throw InputError("'" + file.string() + "': field '" + where + key + "' must be an integer");
+  return v.get<int>();
+}
+
+std::string Text(const Json& object, const char* key, const fs::path& file, const std::string& where = "") {
+  const Json& v = Field(object, key, file, where);
+  if (!v.is_string()) throw InputError("'" + file.string() + "': field '" + where + key + "' must be a string");
+  return v.get<std::string>();
+}
+
+class OnnxSegmenter final : public Segmenter {
+ public:
+  explicit OnnxSegmenter(OnnxSegmenterOptions options) : options_(std::move(options)) {
+    options_.Check();
+    std::ifstream in(options_.onnx_path, std::ios::binary);
+    if (!in) throw InputError(options_.name + ": cannot read '" + options_.onnx_path.string() + "'");
+    model_.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    if (model_.empty()) throw InputError(options_.name + ": '" + options_.onnx_path.string() + "' is empty");
+    pool_.push_back(LoadNet());  // fails here, not on the first frame, if cv::dnn rejects it
+  }
+
+  cv::Mat Segment(const Frame& frame) const override {
+    std::unique_ptr<cv::dnn::Net> net = Borrow();
+    cv::Mat mask;
+    try {
+      mask = Run(*net, frame.image);
+    } catch (...) {
+      Return(std::move(net));
+      throw;
+    }
+    Return(std::move(net));
+    return mask;
+  }
+
+  std::string name() const override { return options_.name; }
+
+ private:
+  std::unique_ptr<cv::dnn::Net> LoadNet() const {
+    auto net = std::make_unique<cv::dnn::Net>();
+    try {
+      *net = cv::dnn::readNetFromONNX(model_.data(), model_.size());
+    } catch (const cv::Exception& e) {
+      throw InputError(options_.name + ": cv::dnn cannot import '" + options_.onnx_path.string() + "': " + e.msg);
+    }
+    if (net->empty())
+      throw InputError(options_.name + ": cv::dnn read an empty net from '" + options_.onnx_path.string() + "'");
+    net->setPreferableBackend(cv::dnn::DNN_BACKEND_OPENCV);
+    net->setPreferableTarget(cv::dnn::DNN_TARGET_CPU);
+    return net;
+  }
+
+  std::unique_ptr<cv::dnn::Net> Borrow() const {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!pool_.empty()) {
+        std::unique_ptr<cv::dnn::Net> net = std::move(pool_.back());
+        pool_.pop_back();
+        return net;
+      }
+    }
+    return LoadNet();  // one more concurrent caller than nets so far
+  }
+
+  void Return(std::unique_ptr<cv::dnn::Net> net) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pool_.push_back(std::move(net));
+  }
+
+  cv::Mat Run(cv::dnn::Net& net, const cv::Mat& bgr) const {
+    if (bgr.empty() || bgr.type() != CV_8UC3) throw InputError(options_.name + ": expected an 8-bit BGR frame");
+    const int long_side = std::max(bgr.cols, bgr.rows);
+    cv::Mat input = bgr;
+    const bool reduced = options_.max_side > 0 && long_side > options_.max_side;
+    if (reduced) {
+      const double s = double(options_.max_side) / long_side;
+      const cv::Size size(std::max(1, int(std::lround(bgr.cols * s))), std::max(1, int(std::lround(bgr.rows * s))));
+      cv::resize(bgr, input, size, 0, 0, cv::INTER_AREA);
+    }
+    cv::Mat converted;
+    if (options_.channels == 1) {
+      cv::cvtColor(input, converted, cv::COLOR_BGR2GRAY);
+    } else if (options_.rgb) {
+      cv::cvtColor(input, converted, cv::COLOR_BGR2RGB);
+    } else {
+      converted = input;
+    }
+    const cv::Mat probability = AverageOverDihedralViews(converted, options_.test_time_views,
+                                                         [&](const cv::Mat& view) { return Probability(net, view); });
+    cv::Mat full;
+    if (reduced) {
+      cv::resize(probability, full, bgr.size(), 0, 0, cv::INTER_LINEAR);
+    } else {
+      full = probability;
+    }
+    cv::Mat mask;
+    cv::compare(full, options_.threshold, mask, cv::CMP_GT);
+    if (options_.min_component_px > 0) DropSmallComponents(mask);
+    return mask;
+  }
+
+  // The net's foreground probability for one preprocessed image, at that image's size. The map
+  // shares the net's output buffer: copy it before the next forward pass.
+  cv::Mat Probability(cv::dnn::Net& net, const cv::Mat& converted) const {
+    const int m = options_.multiple;
+    const int pad_bottom = (m - converted.rows % m) % m;
+    const int pad_right = (m - converted.cols % m) % m;
+    cv::Mat padded;
+    cv::copyMakeBorder(converted, padded, 0, pad_bottom, 0, pad_right, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+    const cv::Mat blob = cv::dnn::blobFromImage(padded, options_.scale, cv::Size(), cv::Scalar::all(options_.mean),
+                                                /*swapRB=*/false, /*crop=*/false, CV_32F);
+    cv::Mat out;
+    try {
+      net.setInput(blob);
+      out = net.forward();
+    } catch (const cv::Exception& e) {
+      throw InputError(options_.name + ": cv::dnn failed on a " + std::to_string(options_.channels) + "-channel " +
+                       std::to_string(padded.cols) + "x" + std::to_string(padded.rows) +
+                       " input (onnx: feeds RGB / 255; a net with other input needs model: and a sidecar): " + e.msg);
+    }
+    if (out.dims != 4 || out.size[2] != padded.rows || out.size[3] != padded.cols) {
+      throw InputError(options_.name + ": the net's output is not N x C x H x W at the input's size");
+    }
+    // The last channel: the only one of a sigmoid head, the foreground of a 2-class softmax.
+    const int c = out.size[1] - 1;
+    const cv::Mat prob(padded.rows, padded.cols, CV_32F, out.ptr<float>(0, c));
+    return prob(cv::Rect(0, 0, converted.cols, converted.rows));
+  }
+
+  void DropSmallComponents(cv::Mat& mask) const {
+    cv::Mat labels, stats, centroids;
+    const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+    std::vector<uchar> keep(n, 255);
+    keep[0] = 0;
+    bool any = false;
+    for (int i = 1; i < n; ++i) {
+      if (stats.at<int>(i, cv::CC_STAT_AREA) < options_.min_component_px) keep[i] = 0, any = true;
+    }
+    if (!any) return;
+    for (int y = 0; y < mask.rows; ++y) {
+      const int* l = labels.ptr<int>(y);
+      uchar* m = mask.ptr<uchar>(y);
+      for (int x = 0; x < mask.cols; ++x) m[x] = keep[l[x]];
+    }
+  }
+
+  OnnxSegmenterOptions options_;
+  std::vector<char> model_;
+  mutable std::mutex mutex_;
+  mutable std::vector<std::unique_ptr<cv::dnn::Net>> pool_;
+};
+
+}  // namespace
+
+OnnxSegmenterOptions ReadModelSidecar(const fs::path& json_path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(json_path, ec))
+    throw InputError("--segmenter model: '" + json_path.string() + "' does not exist");
+  const Json sidecar = ReadJsonFile(json_path);
+  if (!sidecar.is_object()) throw InputError("'" + json_path.string() + "': expected a JSON object");
+  const std::string format = Text(sidecar, "format", json_path);
+  if (format != "yardstick-segmenter") {
+    throw InputError("'" + json_path.string() + "': field 'format' is '" + format +
+                     "', expected 'yardstick-segmenter'");
+  }
+  const int version = Integer(sidecar, "version", json_path);
+  if (version != 1)
+    throw InputError("'" + json_path.string() + "': field 'version' " + std::to_string(version) + ": expected 1");
+  OnnxSegmenterOptions options;
+  options.onnx_path = json_path.parent_path() / Text(sidecar, "onnx", json_path);
+  const Json& input = Field(sidecar, "input", json_path);
+  options.channels = Integer(input, "channels", json_path, "input.");
+  const std::string color = Text(input, "color", json_path, "input.");
+  if (color == "gray" ? options.channels != 1 : (color != "rgb" && color != "bgr") || options.channels != 3) {
+    throw InputError("'" + json_path.string() + "': field 'input.color' '" + color + "' does not fit input.channels " +
+                     std::to_string(options.channels) + " (gray = 1, rgb or bgr = 3)");
+  }
+  options.rgb = color == "rgb";
+  options.scale = Number(input, "scale", json_path, "input.");
+  options.mean = Number(input, "mean", json_path, "input.");
+  options.multiple = Integer(input, "multiple", json_path, "input.");
+  options.threshold = Number(sidecar, "threshold", json_path);
+  options.max_side = Integer(sidecar, "max_side", json_path);
+  if (sidecar.contains("min_component_px")) options.min_component_px = Integer(sidecar, "min_component_px", json_path);
+  if (sidecar.contains("test_time_views")) options.test_time_views = Integer(sidecar, "test_time_views", json_path);
+  options.name = "model:" + json_path.string();
+  try {
+    options.Check();
+  } catch (const InputError& e) {
+    throw InputError("'" + json_path.string() + "': " + e.what());
+  }
+  if (!fs::is_regular_file(options.onnx_path, ec)) {
+    throw InputError("'" + json_path.string() + "': field 'onnx' names '" + options.onnx_path.string() +
+                     "', which does not exist");
+  }
+  return options;
+}
+
+std::unique_ptr<Segmenter> MakeOnnxSegmenter(const OnnxSegmenterOptions& options) {
+  return std::make_unique<OnnxSegmenter>(options);
+}
+
+std::unique_ptr<Segmenter> MakeLearnedSegmenter(const std::string& spec) {
+  if (spec.rfind("onnx:", 0) == 0) {
+    OnnxSegmenterOptions options;
+    options.onnx_path = spec.substr(5);
+    options.name = spec;
+    std::error_code ec;
+    if (options.onnx_path.empty() || !fs::is_regular_file(options.onnx_path, ec)) {
+      throw InputError("--segmenter " + spec + ": '" + options.onnx_path.string() + "' does not exist");
+    }
+    return MakeOnnxSegmenter(options);
+  }
+  if (spec.rfind("model:", 0) == 0) {
+    fs::path path = spec.substr(6);
+    std::error_code ec;
+    if (path.extension() != ".json" && !fs::exists(path, ec)) path += ".json";
+    if (path.empty() || !fs::is_regular_file(path, ec)) {
+      throw InputError("--segmenter " + spec + ": '" + path.string() + "' does not exist");
+    }
+    OnnxSegmenterOptions options = ReadModelSidecar(path);
+    options.name = spec;
+    return MakeOnnxSegmenter(options);
+  }
+  throw InputError("--segmenter '" + spec + "': expected onnx:FILE or model:FILE");
+}
+
+}  // namespace yardstick

@@ -1,0 +1,47 @@
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "detector/segmenter.h"
+
+namespace yardstick {
+
+// How frames become the network's input and its output a mask. `onnx:FILE` uses the defaults;
+// `model:FILE` reads them from the model's sidecar JSON (train/yardstick_train/export.py).
+struct OnnxSegmenterOptions {
+  std::filesystem::path onnx_path;
+  int channels = 3;          // 1 = grayscale (BGR2GRAY luma), 3 = colour
+  bool rgb = true;           // 3 channels in RGB order (else BGR)
+  double scale = 1.0 / 255;  // input = (pixel - mean) * scale
+  double mean = 0.0;
+  int multiple = 32;       // the input is zero-padded right/bottom to a multiple of this
+  double threshold = 0.5;  // on the output probability
+  // Frames whose long side exceeds this are segmented at that long side and the probability
+  // map is up-sampled (bilinear) and thresholded at full resolution. 0 = always full size.
+  int max_side = 0;
+  // Connected components of the mask smaller than this (full-resolution pixels) are dropped:
+  // speckle on textured floors, far below a readable code (60 px side = 3,600 px). 0 = keep all.
+  int min_component_px = 0;
+  // Test-time augmentation: the mean probability over this many views of the (reduced) frame,
+  // the symmetries of the square in the order of estimator/dihedral_views.h; 1 = the frame as
+  // it is. Costs one forward pass per view.
+  int test_time_views = 1;
+  std::string name;  // what name() returns: the --segmenter spec
+  void Check() const;
+};
+
+// Reads a `model:` sidecar (format "yardstick-segmenter", version 1). Its "onnx" field is
+// relative to the sidecar's folder. Throws InputError naming the file and field.
+OnnxSegmenterOptions ReadModelSidecar(const std::filesystem::path& json_path);
+
+// A cv::dnn network (CPU) as a Segmenter. The net is read once; cv::dnn::Net is not
+// thread-safe, so each concurrent Segment call borrows its own copy from a small pool.
+// Throws InputError if the file is missing or cv::dnn cannot import it.
+std::unique_ptr<Segmenter> MakeOnnxSegmenter(const OnnxSegmenterOptions& options);
+
+// `onnx:FILE` or `model:FILE` (FILE = the sidecar .json, or its path without ".json").
+std::unique_ptr<Segmenter> MakeLearnedSegmenter(const std::string& spec);
+
+}  // namespace yardstick

@@ -1,0 +1,14 @@
+yardstick_add_test(detector_test
+  SOURCES detector_test.cc dihedral_views_test.cc
+  LIBS yardstick::detector yardstick::core opencv_core opencv_imgproc)
+
+yardstick_add_test(pattern_points_test
+  SOURCES pattern_points_test.cc
+  LIBS yardstick::testing yardstick::detector yardstick::core opencv_core opencv_imgproc)
+
+# The learned segmenter (cv::dnn) with the shipped model under models/; generates its images
+# with `yardstick generate`.
+yardstick_add_test(onnx_segmenter_test
+  SOURCES onnx_segmenter_test.cc
+  LIBS yardstick::detector yardstick::eval yardstick::core opencv_core opencv_imgproc opencv_imgcodecs)
+add_dependencies(onnx_segmenter_test yardstick)

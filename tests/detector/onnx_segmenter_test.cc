@@ -1,0 +1,214 @@
+// The learned segmenter through cv::dnn: the shipped model (models/) on freshly generated
+// images, reduced-resolution segmentation of large frames, one net per concurrent caller, and
+// the InputErrors of bad `onnx:` / `model:` specs.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/error.h"
+#include "core/json_io.h"
+#include "detector/onnx_segmenter.h"
+#include "detector/segmenter.h"
+#include "eval/segmentation_metrics.h"
+#include "tests/support/cli_runner.h"
+
+namespace fs = std::filesystem;
+
+namespace yardstick {
+namespace {
+
+const fs::path kShippedModel = fs::path(YARDSTICK_SOURCE_DIR) / "models" / "qr_unet_w8d5.json";
+
+class OnnxSegmenterTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    root_ = fs::temp_directory_path() / ("yardstick_onnx_segmenter_" + std::to_string(::getpid()));
+    fs::create_directories(root_);
+    ASSERT_EQ(RunYardstick("generate --quiet --split 1,1,6 --seed 23 --size 320 --codes-per-image 1-2 --jobs 2 --out " +
+                           (root_ / "ds").string()),
+              0);
+  }
+  static void TearDownTestSuite() { fs::remove_all(root_); }
+  static fs::path test_split() { return root_ / "ds" / "test"; }
+  static fs::path root_;
+};
+fs::path OnnxSegmenterTest::root_;
+
+// InputError from `make`, whose message must contain `needle`.
+template <typename F>
+void ExpectInputErrorNaming(F make, const std::string& needle) {
+  try {
+    make();
+    ADD_FAILURE() << "no InputError; expected one naming " << needle;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(OnnxSegmenterTest, ShippedModelReachesIouOnFreshImages) {
+  const auto segmenter = MakeSegmenter("model:" + kShippedModel.string(), {});
+  SegmentationEvalOptions options;
+  options.quiet = true;
+  options.jobs = 2;
+  const SegmentationSummary s = Summarise(EvaluateDatasetSegmentation(test_split(), *segmenter, options));
+  ASSERT_EQ(s.images, 6);
+  EXPECT_GE(s.mean_iou, 0.9);
+  EXPECT_GE(s.decoding_rate, 0.8);
+}
+
+TEST_F(OnnxSegmenterTest, ModelSpecWithoutJsonExtensionAndBareOnnx) {
+  fs::path stem = kShippedModel;
+  stem.replace_extension();
+  EXPECT_EQ(MakeSegmenter("model:" + stem.string(), {})->name(), "model:" + stem.string());
+  OnnxSegmenterOptions options = ReadModelSidecar(kShippedModel);
+  const auto from_sidecar = MakeOnnxSegmenter(options);
+  Frame frame;
+  frame.image = cv::imread((test_split() / "images" / "000000.png").string(), cv::IMREAD_COLOR);
+  ASSERT_FALSE(frame.image.empty());
+  const cv::Mat a = from_sidecar->Segment(frame);
+  EXPECT_EQ(a.type(), CV_8UC1);
+  EXPECT_EQ(a.size(), frame.image.size());
+  // The same net as a bare ONNX file: loads, but `onnx:` feeds 3-channel RGB and this net
+  // takes grayscale, which is an InputError at the first frame, not a crash.
+  const auto bare = MakeSegmenter("onnx:" + options.onnx_path.string(), {});
+  EXPECT_THROW(bare->Segment(frame), InputError);
+  // Told the sidecar's preprocessing in code, the bare file gives the same mask.
+  options.name = "onnx:" + options.onnx_path.string();
+  EXPECT_EQ(cv::countNonZero(MakeOnnxSegmenter(options)->Segment(frame) != a), 0);
+}
+
+TEST_F(OnnxSegmenterTest, LargeFramesAreSegmentedAtReducedSizeAndMatchFullSize) {
+  OnnxSegmenterOptions options = ReadModelSidecar(kShippedModel);
+  Frame small;
+  small.image = cv::imread((test_split() / "images" / "000001.png").string(), cv::IMREAD_COLOR);
+  options.max_side = small.image.cols;  // the generated images' own size
+  const auto reduced = MakeOnnxSegmenter(options);
+  const cv::Mat truth = cv::imread((test_split() / "masks" / "000001.png").string(), cv::IMREAD_GRAYSCALE);
+  Frame large;
+  cv::resize(small.image, large.image, small.image.size() * 2, 0, 0, cv::INTER_CUBIC);
+  cv::Mat truth_large;
+  cv::resize(truth, truth_large, truth.size() * 2, 0, 0, cv::INTER_NEAREST);
+  const cv::Mat mask = reduced->Segment(large);
+  ASSERT_EQ(mask.size(), large.image.size());
+  EXPECT_GE(CompareMasks(mask, truth_large).iou, 0.85);
+}
+
+TEST_F(OnnxSegmenterTest, SmallComponentsAreDropped) {
+  OnnxSegmenterOptions options = ReadModelSidecar(kShippedModel);
+  Frame frame;
+  frame.image = cv::imread((test_split() / "images" / "000002.png").string(), cv::IMREAD_COLOR);
+  options.min_component_px = 0;
+  const cv::Mat all = MakeOnnxSegmenter(options)->Segment(frame);
+  ASSERT_GT(cv::countNonZero(all), 0);
+  options.min_component_px = frame.image.rows * frame.image.cols + 1;  // larger than any component
+  EXPECT_EQ(cv::countNonZero(MakeOnnxSegmenter(options)->Segment(frame)), 0);
+}
+
+TEST_F(OnnxSegmenterTest, TestTimeViewsOnANonSquareFrame) {
+  OnnxSegmenterOptions options = ReadModelSidecar(kShippedModel);
+  Frame frame;
+  const cv::Mat image = cv::imread((test_split() / "images" / "000003.png").string(), cv::IMREAD_COLOR);
+  const cv::Mat truth = cv::imread((test_split() / "masks" / "000003.png").string(), cv::IMREAD_GRAYSCALE);
+  // Not square and not a multiple of the net's 32: the transposed views pad differently.
+  const cv::Rect roi(0, 0, image.cols - 17, image.rows - 90);
+  frame.image = image(roi).clone();
+  options.test_time_views = 1;
+  const cv::Mat one = MakeOnnxSegmenter(options)->Segment(frame);
+  options.test_time_views = 4;
+  const cv::Mat four = MakeOnnxSegmenter(options)->Segment(frame);
+  ASSERT_EQ(four.size(), frame.image.size());
+  ASSERT_GT(cv::countNonZero(truth(roi)), 0);
+  // The views are mapped back where they belong: the averaged mask still fits the codes and
+  // is the plain mask give or take the pixels where the views disagree.
+  EXPECT_GE(CompareMasks(four, truth(roi)).iou, 0.85);
+  EXPECT_GE(CompareMasks(four, one).iou, 0.85);
+  EXPECT_GT(cv::countNonZero(four != one), 0) << "four views changed nothing: were they run?";
+}
+
+TEST_F(OnnxSegmenterTest, ConcurrentCallersGetTheSameMasks) {
+  const auto segmenter = MakeSegmenter("model:" + kShippedModel.string(), {});
+  std::vector<Frame> frames(4);
+  for (int i = 0; i < 4; ++i) {
+    char name[16];
+    std::snprintf(name, sizeof(name), "%06d.png", i);
+    frames[i].image = cv::imread((test_split() / "images" / name).string(), cv::IMREAD_COLOR);
+    frames[i].index = i;
+  }
+  std::vector<cv::Mat> serial, parallel(4);
+  for (const Frame& f : frames) serial.push_back(segmenter->Segment(f));
+  std::vector<std::thread> threads;
+  for (int i = 0; i < 4; ++i) threads.emplace_back([&, i] { parallel[i] = segmenter->Segment(frames[i]); });
+  for (auto& t : threads) t.join();
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(cv::countNonZero(serial[i] != parallel[i]), 0) << "frame " << i;
+}
+
+TEST_F(OnnxSegmenterTest, BadSpecsAreInputErrorsNamingTheFile) {
+  const fs::path missing = root_ / "missing.onnx";
+  ExpectInputErrorNaming([&] { MakeSegmenter("onnx:" + missing.string(), {}); }, missing.string());
+  ExpectInputErrorNaming([&] { MakeSegmenter("model:" + (root_ / "nope.json").string(), {}); },
+                         (root_ / "nope.json").string());
+  const fs::path garbage = root_ / "garbage.onnx";
+  std::ofstream(garbage) << "not a network";
+  ExpectInputErrorNaming([&] { MakeSegmenter("onnx:" + garbage.string(), {}); }, garbage.string());
+
+  Json sidecar = ReadJsonFile(kShippedModel);
+  sidecar["onnx"] =
+      fs::absolute(fs::path(YARDSTICK_SOURCE_DIR) / "models" / sidecar["onnx"].get<std::string>()).string();
+  const fs::path bad = root_ / "bad.json";
+  auto write = [&](const Json& j) { WriteJsonAtomic(bad, j); };
+  write(sidecar);
+  EXPECT_NO_THROW(MakeSegmenter("model:" + bad.string(), {}));  // an absolute "onnx" path works
+  Json j = sidecar;
+  j["format"] = "something-else";
+  write(j);
+  ExpectInputErrorNaming([&] { MakeSegmenter("model:" + bad.string(), {}); }, "format");
+  j = sidecar;
+  j["input"].erase("channels");
+  write(j);
+  ExpectInputErrorNaming([&] { MakeSegmenter("model:" + bad.string(), {}); }, "input.channels");
+  j = sidecar;
+  j["threshold"] = 1.5;
+  write(j);
+  ExpectInputErrorNaming([&] { MakeSegmenter("model:" + bad.string(), {}); }, bad.string());
+  j = sidecar;
+  j["min_component_px"] = "many";
+  write(j);
+  ExpectInputErrorNaming([&] { MakeSegmenter("model:" + bad.string(), {}); }, "min_component_px");
+  for (const Json& views : {Json(0), Json(9), Json("four")}) {
+    j = sidecar;
+    j["test_time_views"] = views;
+    write(j);
+    ExpectInputErrorNaming([&] { MakeSegmenter("model:" + bad.string(), {}); }, "test_time_views");
+  }
+  j = sidecar;
+  j["onnx"] = (root_ / "gone.onnx").string();
+  write(j);
+  ExpectInputErrorNaming([&] { MakeSegmenter("model:" + bad.string(), {}); }, "gone.onnx");
+  std::ofstream(bad) << "{ not json";
+  ExpectInputErrorNaming([&] { MakeSegmenter("model:" + bad.string(), {}); }, bad.string());
+
+  // The CLI maps them to exit 2 and writes no report.
+  EXPECT_EQ(RunYardstick("eval segmentation --quiet --dataset " + test_split().string() +
+                         " --segmenter onnx:" + missing.string() + " --out " + (root_ / "r1").string()),
+            2);
+  EXPECT_EQ(RunYardstick("eval segmentation --quiet --dataset " + test_split().string() +
+                         " --segmenter model:" + bad.string() + " --out " + (root_ / "r2").string()),
+            2);
+  EXPECT_FALSE(fs::exists(root_ / "r1"));
+  EXPECT_FALSE(fs::exists(root_ / "r2"));
+}
+
+// With training: the missing dataset; without (-DYARDSTICK_BUILD_TRAINING=OFF): the message
+// that this build has no training. Exit 2 either way.
+TEST(TrainCommand, MissingDatasetOrNoTrainingExitsTwo) {
+  EXPECT_EQ(RunYardstick("train --dataset /nonexistent/yardstick --out /nonexistent/yardstick/model"), 2);
+}
+
+}  // namespace
+}  // namespace yardstick
