@@ -103,7 +103,8 @@ void RegisterRenderCommand(CLI::App& app, CommandAction& action) {
       "render",
       "Fly a virtual drone through a scene and write the run folder: frames, video.mp4, camera.yaml, groundtruth.txt "
       "(TUM), frames.jsonl, markers.json, 16-bit instance masks, scene.yaml, manifest.json.");
-  cmd->add_option("--scene", flags->scene, "Scene file (YAML, docs/scene-format.md); default scenes/paper_yard.yaml");
+  cmd->add_option("--scene", flags->scene,
+                  "Scene file (YAML, docs/reference/scene-format.md); default scenes/paper_yard.yaml");
   cmd->add_option("--out", flags->out, "Run folder (created; refused if it exists and is not empty)")->required();
   cmd->add_option("--frames", flags->frames, "Keep the first N frames of the flight (0 = all)")->default_val(0);
   auto* seed = cmd->add_option("--seed", flags->seed,

@@ -4,7 +4,7 @@
 // patterns (finder and alignment squares, timing modules, the symbol's bottom-right corner),
 // each located to sub-pixel accuracy as the intersection of the two module-grid lines through
 // it, each line fitted to edge points along the module boundaries that carry contrast there.
-// See docs/estimator.md "More correspondences per code".
+// See docs/design/estimator.md "More correspondences per code".
 
 #include <optional>
 #include <vector>

@@ -22,7 +22,7 @@ class Segmenter {
 
 // `classical` (finder patterns, no model), `oracle` (the run folder's instance masks: needs
 // `run_dir`), `model:FILE` (our shipped format: an ONNX net and its JSON sidecar, run through
-// cv::dnn; docs/segmentation.md), `onnx:FILE` (a bare ONNX net, default preprocessing). Throws
+// cv::dnn; docs/design/segmentation.md), `onnx:FILE` (a bare ONNX net, default preprocessing). Throws
 // InputError for unknown specs and unreadable models.
 std::unique_ptr<Segmenter> MakeSegmenter(const std::string& spec, const std::filesystem::path& run_dir);
 

@@ -43,7 +43,7 @@ struct EstimatorOptions {
   double min_baseline_m = 0.0;
   int num_threads = 0;  // pair loop; 0 = all cores. Never changes the output.
 
-  // Beyond the paper (docs/best-estimator.md). Defaults: the paper's method.
+  // Beyond the paper (docs/design/best-estimator.md). Defaults: the paper's method.
   PositionMethod position = PositionMethod::kPairwise;  // --position
   bool disambiguate_pose = false;                       // --disambiguate: IPPE's two solutions, chosen over the flight
   bool refine_pose = false;                             // --refine-pose: Ceres reprojection refinement with Huber loss
@@ -66,7 +66,7 @@ struct EstimatorOptions {
 };
 
 // `estimate --method`: "paper" (the defaults above) or "best" (every switch that measured
-// better: docs/best-estimator.md). Sets the fields a preset owns and leaves the others.
+// better: docs/design/best-estimator.md). Sets the fields a preset owns and leaves the others.
 void ApplyMethodPreset(std::string_view method, EstimatorOptions& options);  // throws InputError naming --method
 
 // "base", "proposed", "without_dbscan", "without_correction" (docs/design/contract.md §5).

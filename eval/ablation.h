@@ -62,7 +62,7 @@ struct AblationOptions {
 // Eight variants (4 x quad/data zone) for each PnP solver, from the runs' detections alone.
 std::vector<AblationCell> RunAblation(const std::vector<AblationRun>& runs, const AblationOptions& options);
 
-// Beyond the paper (docs/best-estimator.md): rows that add one switch at a time, cumulatively,
+// Beyond the paper (docs/design/best-estimator.md): rows that add one switch at a time, cumulatively,
 // on top of Proposed / data zone / IPPE, on the same runs and detections as the cells above.
 struct BeyondPaperRow {
   std::string name;  // "+ pose disambiguation", ...
@@ -99,7 +99,7 @@ std::vector<std::string> AblationFindings(const std::vector<AblationCell>& cells
 // The PnP solvers of the cells, in the order they first appear.
 std::vector<PnpMethod> SolversOf(const std::vector<AblationCell>& cells);
 
-// Sentences on the beyond-paper rows against the acceptance targets of docs/best-estimator.md.
+// Sentences on the beyond-paper rows against the acceptance targets of docs/design/best-estimator.md.
 std::vector<std::string> BeyondPaperFindings(const std::vector<AblationCell>& cells,
                                              const std::vector<BeyondPaperRow>& rows);
 

@@ -35,7 +35,7 @@ std::vector<std::pair<std::string, double>> AblationFigures(const Json& ablation
         figures.emplace_back(prefix + "/" + figure, cell[figure].get<double>());
     }
   }
-  // Beyond-the-paper rows (docs/best-estimator.md), when the report has them.
+  // Beyond-the-paper rows (docs/design/best-estimator.md), when the report has them.
   if (ablation.contains("beyond_paper") && ablation["beyond_paper"].is_array()) {
     for (const Json& row : ablation["beyond_paper"]) {
       const std::string prefix = "beyond/" + row.value("key", "?");

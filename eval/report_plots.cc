@@ -78,7 +78,7 @@ std::string LineName(const std::string& keypoints, const std::string& pnp) {
 }
 
 // The axis label of a swept scene parameter: its path with the unit its name implies
-// (docs/scene-format.md), e.g. "trajectory.altitude_m (m)".
+// (docs/reference/scene-format.md), e.g. "trajectory.altitude_m (m)".
 std::string ParameterLabel(const std::string& path) {
   const auto ends = [&](const std::string& suffix) {
     return path.size() >= suffix.size() && path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;

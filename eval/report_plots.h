@@ -1,7 +1,7 @@
 #pragma once
 
-// The PNG plots of the ablation report and of a merged sweep (docs/reproduction.md,
-// docs/sweeps.md), drawn with plot_canvas.h. Every function is deterministic: the same inputs
+// The PNG plots of the ablation report and of a merged sweep (docs/results/reproduction.md,
+// docs/design/sweeps.md), drawn with plot_canvas.h. Every function is deterministic: the same inputs
 // give the same PNG bytes.
 
 #include <cstdint>

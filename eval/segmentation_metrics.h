@@ -4,7 +4,7 @@
 // ground-truth mask, and the decoding rate (codes decoded with the right payload / all
 // ground-truth codes). On a generated dataset split (DIR/<split>: images/, masks/,
 // annotations.json) or a rendered run folder (frames/, masks/ with 16-bit instance ids,
-// frames.jsonl, markers.json). See docs/segmentation.md.
+// frames.jsonl, markers.json). See docs/design/segmentation.md.
 
 #include <cstdint>
 #include <filesystem>

@@ -12,7 +12,7 @@ namespace yardstick {
 
 // A sweep: a grid over scene parameters (dotted paths into the scene file, e.g.
 // `sensor.noise_sigma`), N Monte Carlo trials per cell, each trial rendered in memory,
-// estimated and scored. Schema: docs/sweeps.md.
+// estimated and scored. Schema: docs/design/sweeps.md.
 struct SweepAxis {
   std::string path;
   std::vector<std::string> values;  // YAML scalars, set as text into the scene

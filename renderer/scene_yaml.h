@@ -1,6 +1,6 @@
 #pragma once
 
-// Scene files (scenes/*.yaml, schema in docs/scene-format.md) to the plain-data Scene, and the
+// Scene files (scenes/*.yaml, schema in docs/reference/scene-format.md) to the plain-data Scene, and the
 // resolved scene back to YAML (every generated object, code and keyframe explicit, seeds
 // included), which loads again into the same Scene.
 

@@ -3,7 +3,7 @@
 # around it, like a yard without shelves. The drone orbits inside the ring and looks across the
 # origin at the far side, so the ground code (lower part of the image) and the inventory codes
 # on the faces turned towards it are in the same frames, 2.4-3.4 m away (>= 60 px per 0.2 m
-# code with this 1440 x 1440, 70 degree camera). Schema: docs/scene-format.md.
+# code with this 1440 x 1440, 70 degree camera). Schema: docs/reference/scene-format.md.
 name: paper_yard
 frames: 300                # 10 s at 30 fps: one full orbit
 camera:

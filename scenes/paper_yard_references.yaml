@@ -1,5 +1,5 @@
 # paper_yard (scenes/paper_yard.yaml) with more reference codes, for --all-references and
-# --site-map (docs/best-estimator.md): three more ground codes on the floor near the origin and
+# --site-map (docs/design/best-estimator.md): three more ground codes on the floor near the origin and
 # a fourth reference standing upright 1.3 m out, facing the origin, like a sign on a rack post.
 # The upright one's payload cannot hold its orientation: a site map (the run's markers.json)
 # gives its pose. Everything else is paper_yard's.

@@ -1,5 +1,5 @@
 # Pixel noise x motion blur x distance on paper_yard, the paper's method beside the bench's
-# best (docs/best-estimator.md): 2 x 2 x 2 cells x 3 trials = 24 trials, each rendering 12
+# best (docs/design/best-estimator.md): 2 x 2 x 2 cells x 3 trials = 24 trials, each rendering 12
 # frames at 1080 x 1080 over a quarter orbit (as sweeps/noise_blur.yaml). Distance: the drone
 # flies at 1.3 m (the paper's) or 1.9 m altitude, which puts the ground code 1.5-2.1 m away
 # instead of 1.0-1.6 m and the inventory codes ~10% further. Layout fixed (layout_seed 3).

@@ -72,7 +72,7 @@ void Print(const char* name, Errors e, const std::string& extra = "") {
 
 // With anisotropic filtering on the markers, the renderer drew module boundaries on grid lines
 // 2, 8 and 20 (both directions) about one texel of the sampled mip level late (0.12-0.25
-// module; docs/renderer-backend.md). It no longer uses it; points on those lines are still
+// module; docs/design/renderer-backend.md). It no longer uses it; points on those lines are still
 // counted apart, so that a return of that artefact shows.
 bool OnDisplacedLine(const Eigen::Vector2d& sheet) {
   const auto displaced = [](double x) { return x == 2.0 || x == 8.0 || x == 20.0; };

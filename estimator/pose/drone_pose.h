@@ -79,7 +79,7 @@ struct FramePose {
 // T_world_camera = T_world_marker * T_camera_marker^-1.
 Pose CameraPoseInWorld(const Pose& T_world_marker, const Pose& T_camera_marker);
 
-// Reference codes beyond the paper's single ground code (docs/best-estimator.md).
+// Reference codes beyond the paper's single ground code (docs/design/best-estimator.md).
 struct ReferenceOptions {
   // --all-references: every decoded ground code of the frame in one PnP, not only the largest.
   bool all_references = false;

@@ -99,7 +99,7 @@ Correspondences KeypointCorrespondences(const CodeDetection& code, KeypointSet k
     return c;
   }
   // The quad corners stay out: approxPolyDP's integer, contour-biased corners pulled the
-  // pose (measured: docs/best-estimator.md); the data zone comes first.
+  // pose (measured: docs/design/best-estimator.md); the data zone comes first.
   add4(DataZoneInMarker(side_m), code.datazone);
   for (const PatternPoint& p : code.pattern_points) {
     c.object.push_back(ModuleCentreInMarker(side_m, p.module.x(), p.module.y()));

@@ -22,7 +22,7 @@ enum class KeypointSet {
   kDataZone,  // TL, TR, BL finder centres and the alignment centre (not cyclic)
   // The code's pattern_points (finders, timing, alignment: dozens of sub-pixel points) plus
   // the data zone; the data zone alone when pattern_points is empty. The quad corners stay out
-  // (with them the error doubled on a 1080 px flight: docs/best-estimator.md).
+  // (with them the error doubled on a 1080 px flight: docs/design/best-estimator.md).
   kPatterns,
 };
 

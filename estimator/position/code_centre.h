@@ -4,7 +4,7 @@
 // homography fitted in undistorted normalised coordinates. The detection's own `centre` is
 // mapped through a homography fitted in raw pixels, which lens distortion bends: on
 // paper_yard (k1 = -0.05) it sits 0.04 px towards the image centre on average, and
-// triangulation turns that into 0.5 mm of depth (docs/best-estimator.md).
+// triangulation turns that into 0.5 mm of depth (docs/design/best-estimator.md).
 
 #include <Eigen/Core>
 

@@ -43,7 +43,7 @@ struct ReprojectionPositionOptions {
   int max_lag = 30;
   // The pose covariances handed in are sigma^2 (J^T J)^-1 with the pattern points taken as
   // independent; they are not (points on one grid line share its fit), so that is too small.
-  // Scaled by this factor. Calibrated on runs apart from those scored (docs/best-estimator.md).
+  // Scaled by this factor. Calibrated on runs apart from those scored (docs/design/best-estimator.md).
   double pose_covariance_scale = 1.5;
   // Ground-code pose errors of frames t apart are correlated exp(-|t| / this): the same code seen
   // from nearly the same place errs the same way, so 300 frames of a slow flight are worth far

@@ -1,4 +1,4 @@
-// The estimator beyond the paper (docs/best-estimator.md): O(n) rays, pose disambiguation,
+// The estimator beyond the paper (docs/design/best-estimator.md): O(n) rays, pose disambiguation,
 // pattern-point PnP, Ceres refinement, reprojection position and calibrated covariances.
 // Pure math on synthetic data, seeded.
 #include <gtest/gtest.h>

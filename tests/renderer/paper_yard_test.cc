@@ -53,7 +53,7 @@ TEST(PaperYardTest, EveryInventoryCodeIsCoVisibleWithTheGroundCode) {
 }
 
 // scenes/paper_yard_references.yaml: four floor references and one upright, each readable in a
-// useful share of the flight (docs/best-estimator.md measures --all-references on it).
+// useful share of the flight (docs/design/best-estimator.md measures --all-references on it).
 TEST(PaperYardTest, ReferencesSceneShowsEveryReference) {
   const Scene scene =
       LoadSceneFile(std::filesystem::path(YARDSTICK_SOURCE_DIR) / "scenes" / "paper_yard_references.yaml", 3);
