@@ -3,6 +3,7 @@
 add_library(yardstick_estimator
   detections_io.cc
   estimate_io.cc
+  estimate_stages.cc
   pose/drone_pose.cc
   pose/pnp.cc
   pose/pose_ambiguity.cc

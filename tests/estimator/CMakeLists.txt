@@ -1,14 +1,17 @@
 yardstick_add_test(estimator_test
   SOURCES
-    best_estimator_test.cc
     code_centre_test.cc
     dbscan_test.cc
     detections_io_test.cc
     drone_pose_test.cc
     estimate_io_test.cc
+    estimate_stages_test.cc
     pnp_test.cc
+    pose_ambiguity_test.cc
+    pose_refinement_test.cc
     position_estimator_test.cc
+    ray_least_squares_test.cc
     reprojection_position_test.cc
-    references_test.cc
+    site_map_test.cc
     triangulation_test.cc
   LIBS yardstick::testing yardstick::estimator yardstick::core)

@@ -79,7 +79,7 @@ Eigen::Vector2d TrueCentrePixel(const CameraModel& camera) {
   return ProjectMarkerPoint(camera, Eigen::Vector3d::Zero());
 }
 
-TEST(FitHomography, RecoversAKnownHomographyFromFourAndFromManyPoints) {
+TEST(CodeCentreTest, FitHomographyRecoversAKnownHomographyFromFourAndFromManyPoints) {
   Eigen::Matrix3d truth;
   truth << 800.0, 40.0, 700.0, -30.0, 760.0, 650.0, 0.3, -0.2, 1.0;
   for (int n : {4, 25}) {
@@ -95,7 +95,7 @@ TEST(FitHomography, RecoversAKnownHomographyFromFourAndFromManyPoints) {
   }
 }
 
-TEST(FitHomography, RefusesTooFewCollinearAndNonFinitePoints) {
+TEST(CodeCentreTest, FitHomographyRefusesTooFewCollinearAndNonFinitePoints) {
   Eigen::Matrix3d h;
   const std::vector<Eigen::Vector2d> three = {{0, 0}, {1, 0}, {0, 1}};
   EXPECT_FALSE(FitHomography(three, three, &h));
@@ -108,7 +108,7 @@ TEST(FitHomography, RefusesTooFewCollinearAndNonFinitePoints) {
   EXPECT_TRUE(FitHomography(square, square, &h));
 }
 
-TEST(CodeCentreRay, IsExactUnderDistortionWhereTheRawPixelFitIsNot) {
+TEST(CodeCentreTest, CentreRayIsExactUnderDistortionWhereTheRawPixelFitIsNot) {
   const CameraModel camera = DistortedCamera();
   const CodeDetection code = ExactDetection(camera);
   const Eigen::Vector2d truth = TrueCentrePixel(camera);
@@ -122,7 +122,7 @@ TEST(CodeCentreRay, IsExactUnderDistortionWhereTheRawPixelFitIsNot) {
   }
 }
 
-TEST(CodeCentreRay, UsesThePatternPointsWithPatternKeypoints) {
+TEST(CodeCentreTest, CentreRayUsesThePatternPointsWithPatternKeypoints) {
   const CameraModel camera = DistortedCamera();
   CodeDetection code = ExactDetection(camera);
   // Push one data-zone point 2 px off: four points carry it fully, 4 + 30 points dilute it.
@@ -134,7 +134,7 @@ TEST(CodeCentreRay, UsesThePatternPointsWithPatternKeypoints) {
   EXPECT_LT(pattern_error, zone_error / 3.0);
 }
 
-TEST(CodeCentreRay, FallsBackToTheDetectionsCentreWhenTheFitFails) {
+TEST(CodeCentreTest, CentreRayFallsBackToTheDetectionsCentreWhenTheFitFails) {
   const CameraModel camera = DistortedCamera();
   CodeDetection code = ExactDetection(camera);
   code.pattern_points.clear();

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -122,6 +125,27 @@ TEST(EstimateIoTest, ReadingABadEstimateNamesTheField) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("inventory[0].position"), std::string::npos) << e.what();
   }
+}
+
+TEST(EstimateIoTest, CovarianceRoundTripsExactly) {
+  testing::SyntheticScene scene;
+  scene.T_world_camera = testing::OrbitPoses(40, 0.8, 1.3, -45.0, 90.0, 1.6);
+  scene.inventory = {{"YS1:I:A", Eigen::Vector3d(-2.2, 0.0, 0.8)}};
+  scene.pixel_noise = 0.3;
+  const DetectionsHeader header = testing::SyntheticHeader(scene);
+  const auto frames = testing::SyntheticDetections(scene);
+  EstimatorOptions options;
+  options.position = PositionMethod::kRays;
+  const EstimateResult result = EstimatePositions(header, frames, options);
+  ASSERT_TRUE(result.inventory.at(0).has_covariance);
+  const std::string path = ::testing::TempDir() + "best_estimator_roundtrip_" + std::to_string(::getpid()) + ".json";
+  WriteEstimateJson(path, header, options, result);
+  const std::vector<EstimatedPosition> read = ReadEstimatedPositions(path);
+  ASSERT_EQ(read.size(), 1u);
+  ASSERT_TRUE(read[0].has_covariance);
+  EXPECT_EQ(read[0].covariance, result.inventory[0].covariance);  // 17 significant digits
+  EXPECT_EQ(read[0].position, result.inventory[0].position);
+  std::remove(path.c_str());
 }
 
 }  // namespace

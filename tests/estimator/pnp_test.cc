@@ -189,5 +189,23 @@ TEST(PnpTest, ExactlyFrontalViewIsFiniteOrAStatus) {
   }
 }
 
+// Pattern points join the data zone in the PnP; without any, kPatterns falls back to the data zone.
+TEST(PnpTest, PatternPointsJoinTheDataZone) {
+  CameraModel camera = CameraModel::FromFieldOfView(1440, 1440, 70.0);
+  camera.distortion = {-0.05, 0.01, 0, 0, 0};
+  const Pose T_world_camera = testing::LookAt(Eigen::Vector3d(0.6, 0.4, 1.3), Eigen::Vector3d(-0.3, 0, 0));
+  const Pose truth = T_world_camera.inverse(Eigen::Isometry);
+  CodeDetection code;
+  ASSERT_TRUE(testing::ProjectMarker(camera, T_world_camera, Pose::Identity(), 0.2, code));
+  EXPECT_EQ(KeypointCorrespondences(code, KeypointSet::kPatterns, 0.2).object.size(), 4u);  // fallback: data zone
+  std::mt19937_64 rng(5);
+  testing::AddPatternPoints(camera, truth, 0.2, 0.0, rng, code);
+  const Correspondences c = KeypointCorrespondences(code, KeypointSet::kPatterns, 0.2);
+  EXPECT_EQ(c.object.size(), 4 + testing::PatternModules().size());  // data zone + pattern points
+  const PnpResult r = SolveMarkerPose(c.object, c.image, camera, PnpMethod::kIppe);
+  ASSERT_EQ(r.status, PnpStatus::kOk);
+  EXPECT_LT((r.T_camera_marker.matrix() - truth.matrix()).norm(), 1e-9);
+}
+
 }  // namespace
 }  // namespace yardstick

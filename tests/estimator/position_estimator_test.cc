@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
+
 #include "core/error.h"
 #include "estimator/estimate_io.h"
 #include "tests/support/synthetic_detections.h"
@@ -220,6 +222,115 @@ TEST(PositionEstimatorTest, BadOptionsAreInputErrors) {
   DetectionsHeader bad;
   bad.camera.fx = -1;
   EXPECT_THROW(EstimatePositions(bad, {}, EstimatorOptions{}), InputError);
+}
+
+// ---- Beyond the paper (docs/design/best-estimator.md) ----
+
+constexpr double kChi2_3dof_95 = 7.815;
+
+// The back half with every switch on a noisy synthetic flight: accurate, and the reported
+// covariance covers the true error (Monte Carlo over seeds, 3 codes each).
+TEST(PositionEstimatorTest, BestMethodIsAccurateAndCalibrated) {
+  int inside = 0, located = 0;
+  double error_best = 0.0, error_paper = 0.0;
+  for (uint32_t seed = 1; seed <= 25; ++seed) {
+    testing::SyntheticScene scene;
+    scene.camera.distortion = {-0.05, 0.01, 0, 0, 0};
+    scene.T_world_camera = testing::OrbitPoses(60, 0.8, 1.3, -45.0, 90.0, 1.6);
+    scene.inventory = {{"YS1:I:A", Eigen::Vector3d(-2.2, 0.0, 0.8)},
+                       {"YS1:I:B", Eigen::Vector3d(-2.0, 0.6, 0.4)},
+                       {"YS1:I:C", Eigen::Vector3d(-2.3, -0.5, 1.2)}};
+    scene.pixel_noise = 0.3;
+    scene.seed = seed;
+    const DetectionsHeader header = testing::SyntheticHeader(scene);
+    const auto frames = testing::SyntheticDetections(scene);
+    EstimatorOptions paper;
+    paper.keypoints = KeypointSet::kDataZone;
+    EstimatorOptions best = paper;
+    ApplyMethodPreset("best", best);
+    const EstimateResult rp = EstimatePositions(header, frames, paper);
+    const EstimateResult rb = EstimatePositions(header, frames, best);
+    ASSERT_EQ(rb.inventory.size(), 3u);
+    for (size_t i = 0; i < 3; ++i) {
+      const testing::SyntheticInventory& truth = scene.inventory[i];
+      ASSERT_EQ(rb.inventory[i].payload, truth.payload);
+      if (rb.inventory[i].status != InventoryStatus::kOk || rp.inventory[i].status != InventoryStatus::kOk) continue;
+      ASSERT_TRUE(rb.inventory[i].has_covariance);
+      const Eigen::Vector3d e = rb.inventory[i].position - truth.position;
+      inside += e.dot(rb.inventory[i].covariance.ldlt().solve(e)) <= kChi2_3dof_95;
+      ++located;
+      error_best += e.norm();
+      error_paper += (rp.inventory[i].position - truth.position).norm();
+    }
+  }
+  ASSERT_GT(located, 60);
+  EXPECT_LT(error_best, error_paper);
+  const double share = static_cast<double>(inside) / located;
+  EXPECT_GT(share, 0.85) << share;
+  EXPECT_LE(share, 1.0);
+}
+
+TEST(PositionEstimatorTest, MethodPresetsAndParsing) {
+  EstimatorOptions o;
+  ApplyMethodPreset("best", o);
+  EXPECT_EQ(o.position, PositionMethod::kReprojection);
+  EXPECT_TRUE(o.disambiguate_pose && o.refine_pose);
+  EXPECT_EQ(o.keypoints, KeypointSet::kPatterns);
+  ApplyMethodPreset("paper", o);
+  EXPECT_EQ(o.position, PositionMethod::kPairwise);
+  EXPECT_FALSE(o.disambiguate_pose || o.refine_pose);
+  EXPECT_THROW(ApplyMethodPreset("magic", o), InputError);
+  EXPECT_THROW(ParsePositionMethod("midpoint"), InputError);
+  EXPECT_EQ(ParseKeypointSet("patterns"), KeypointSet::kPatterns);
+}
+
+// A code seen in a few frames over a short arc: the rays barely converge, so depth is poorly
+// determined; the code's own PnP distance (its side known) pins it down.
+TEST(PositionEstimatorTest, OwnCodePoseFixesShortBaselines) {
+  double fused = 0.0, rays_only = 0.0;
+  int located = 0;
+  for (uint32_t seed = 1; seed <= 10; ++seed) {
+    testing::SyntheticScene scene;
+    scene.T_world_camera = testing::OrbitPoses(6, 0.8, 1.3, -3.0, 6.0, 1.6);
+    scene.inventory = {{"YS1:I:A", Eigen::Vector3d(-2.2, 0.1, 0.8)}};
+    scene.pixel_noise = 0.1;
+    scene.seed = seed;
+    const DetectionsHeader header = testing::SyntheticHeader(scene);
+    const auto frames = testing::SyntheticDetections(scene);
+    EstimatorOptions options;
+    ApplyMethodPreset("best", options);
+    options.keypoints = KeypointSet::kDataZone;
+    options.inventory_side_m = testing::kInventorySideM;
+    const EstimateResult with = EstimatePositions(header, frames, options);
+    options.fuse_code_pose = false;
+    const EstimateResult without = EstimatePositions(header, frames, options);
+    if (with.inventory[0].status != InventoryStatus::kOk || without.inventory[0].status != InventoryStatus::kOk)
+      continue;
+    fused += (with.inventory[0].position - scene.inventory[0].position).norm();
+    rays_only += (without.inventory[0].position - scene.inventory[0].position).norm();
+    ++located;
+  }
+  ASSERT_GE(located, 8);
+  EXPECT_LT(fused, 0.5 * rays_only) << fused / located << " vs " << rays_only / located << " m";
+}
+
+TEST(PositionEstimatorTest, OwnCodePoseOptionsAreChecked) {
+  EstimatorOptions options;
+  options.fuse_code_pose = true;  // with the paper's pairwise position: refused
+  EXPECT_THROW(options.Check(), InputError);
+  options.position = PositionMethod::kReprojection;
+  EXPECT_NO_THROW(options.Check());
+  options.inventory_side_m = 0.0;
+  EXPECT_THROW(options.Check(), InputError);
+  options.inventory_side_m = 0.2;
+  options.position = PositionMethod::kPairwise;
+  options.fuse_code_pose = false;
+  options.reprojection_consensus = true;  // also needs the reprojection position
+  EXPECT_THROW(options.Check(), InputError);
+  ApplyMethodPreset("best", options);
+  EXPECT_TRUE(options.fuse_code_pose && options.reprojection_consensus && options.references.all_references);
+  ApplyMethodPreset("paper", options);
+  EXPECT_FALSE(options.fuse_code_pose || options.reprojection_consensus || options.references.all_references);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <utility>
 
 #include "core/marker_geometry.h"
 
@@ -142,6 +143,33 @@ std::vector<FrameDetections> SyntheticDetections(const SyntheticScene& scene) {
     frames.push_back(std::move(frame));
   }
   return frames;
+}
+
+std::vector<Eigen::Vector2d> PatternModules() {
+  std::vector<Eigen::Vector2d> m;
+  for (const auto& [c, r] : std::vector<std::pair<double, double>>{{3, 3}, {25, 3}, {3, 25}}) {
+    for (int dc = -3; dc <= 3; dc += 3) {
+      for (int dr = -3; dr <= 3; dr += 3) m.emplace_back(c + dc, r + dr);
+    }
+  }
+  for (int k = 8; k <= 20; k += 2) {
+    m.emplace_back(k, 6);
+    m.emplace_back(6, k);
+  }
+  return m;
+}
+
+void AddPatternPoints(const CameraModel& camera, const Pose& T_camera_marker, double side_m, double noise_px,
+                      std::mt19937_64& rng, CodeDetection& code) {
+  std::normal_distribution<double> g(0.0, 1.0);
+  code.pattern_points.clear();
+  for (const Eigen::Vector2d& m : PatternModules()) {
+    PatternPoint p;
+    p.module = m;
+    p.pixel = camera.Project(T_camera_marker * ModuleCentreInMarker(side_m, m.x(), m.y())) +
+              noise_px * Eigen::Vector2d(g(rng), g(rng));
+    code.pattern_points.push_back(p);
+  }
 }
 
 }  // namespace yardstick::testing

@@ -4,6 +4,7 @@
 // with known camera poses, so the back half can be checked against exact geometry.
 
 #include <cstdint>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -64,5 +65,14 @@ std::vector<FrameDetections> SyntheticDetections(const SyntheticScene& scene);
 // is behind the camera or outside the image.
 bool ProjectMarker(const CameraModel& camera, const Pose& T_world_camera, const Pose& T_world_marker, double side_m,
                    CodeDetection& code);
+
+// Module centres (column, row) of a 29-module symbol's finder centres, finder rings and timing
+// modules: where pattern points are found.
+std::vector<Eigen::Vector2d> PatternModules();
+
+// Replaces code.pattern_points with PatternModules() of a marker of `side_m` at T_camera_marker,
+// projected with Gaussian noise of `noise_px` on each coordinate.
+void AddPatternPoints(const CameraModel& camera, const Pose& T_camera_marker, double side_m, double noise_px,
+                      std::mt19937_64& rng, CodeDetection& code);
 
 }  // namespace yardstick::testing

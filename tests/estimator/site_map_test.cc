@@ -1,0 +1,73 @@
+// Site maps (--site-map): full poses of reference codes on walls or racks, read from JSON.
+#include "estimator/pose/site_map.h"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+
+namespace yardstick {
+namespace {
+
+namespace fs = std::filesystem;
+
+class SiteMapTest : public ::testing::Test {
+ protected:
+  fs::path Write(const std::string& text) {
+    const fs::path path = fs::temp_directory_path() / ("yardstick_site_map_" + std::to_string(getpid()) + ".json");
+    std::ofstream(path) << text;
+    paths_.push_back(path);
+    return path;
+  }
+  void TearDown() override {
+    for (const fs::path& p : paths_) fs::remove(p);
+  }
+  std::vector<fs::path> paths_;
+};
+
+TEST_F(SiteMapTest, ReadsReferencesAndNamesBadFields) {
+  const std::string identity = "[[1,0,0,2],[0,1,0,0],[0,0,1,1],[0,0,0,1]]";
+  const SiteMap map = ReadSiteMap(Write(R"({"format": "yardstick-site-map", "version": 1, "references": [
+      {"id": "W1", "side_m": 0.25, "T_world_marker": )" +
+                                        identity + "}]}"));
+  ASSERT_EQ(map.size(), 1u);
+  EXPECT_DOUBLE_EQ(map.at("W1").side_m, 0.25);
+  EXPECT_DOUBLE_EQ(map.at("W1").T_world_marker.translation().x(), 2.0);
+  const auto message = [&](const std::string& text) {
+    try {
+      ReadSiteMap(Write(text));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message(R"({"format": "other", "references": []})").find("format"), std::string::npos);
+  EXPECT_NE(
+      message(R"({"format": "yardstick-site-map", "references": [{"id": "w-1", "side_m": 0.2, "T_world_marker": )" +
+              identity + "}]}")
+          .find("references[0].id"),
+      std::string::npos);
+  EXPECT_NE(message(R"({"format": "yardstick-site-map", "references": [{"id": "W1", "side_m": -1, "T_world_marker": )" +
+                    identity + "}]}")
+                .find("side_m"),
+            std::string::npos);
+  EXPECT_NE(
+      message(
+          R"({"format": "yardstick-site-map", "references": [{"id": "W1", "side_m": 0.2, "T_world_marker": [[2,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]}]})")
+          .find("T_world_marker"),
+      std::string::npos);
+  EXPECT_NE(
+      message(R"({"format": "yardstick-site-map", "references": [{"id": "W1", "side_m": 0.2, "T_world_marker": )" +
+              identity + R"(}, {"id": "W1", "side_m": 0.2, "T_world_marker": )" + identity + "}]}")
+          .find("twice"),
+      std::string::npos);
+}
+
+}  // namespace
+}  // namespace yardstick
