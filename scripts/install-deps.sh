@@ -7,6 +7,7 @@ export DEBIAN_FRONTEND=noninteractive
 
 PACKAGES=(
   build-essential cmake ninja-build pkg-config git
+  clang-format  # the format check (tests/tree/)
   libopencv-dev
   libeigen3-dev
   libqrencode-dev

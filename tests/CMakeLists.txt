@@ -8,10 +8,12 @@ function(yardstick_add_test name)
   target_compile_definitions(${name} PRIVATE
     YARDSTICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     YARDSTICK_BINARY="$<TARGET_FILE:yardstick>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # NO_PRETTY_VALUES: a test name ends in the instantiation's own name (Methods/PnpTest.Name/epnp),
+  # never in the printed parameter (raw bytes, addresses that change between runs).
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 600)
 endfunction()
 
-set(test_dirs core generator detector estimator eval app)
+set(test_dirs core generator detector estimator eval app tree)
 if(YARDSTICK_BUILD_RENDERER)
   list(APPEND test_dirs renderer renderer_gl)
 endif()

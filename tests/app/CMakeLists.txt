@@ -6,6 +6,12 @@ yardstick_add_test(check_cli_test
   SOURCES check_cli_test.cc
   LIBS yardstick::core)
 
+# `yardstick train`'s usage errors, with or without YARDSTICK_BUILD_TRAINING.
+yardstick_add_test(train_usage_cli_test
+  SOURCES train_usage_cli_test.cc
+  LIBS yardstick::core)
+add_dependencies(train_usage_cli_test yardstick)
+
 if(TARGET yardstick::renderer_gl)
   yardstick_add_test(estimate_cli_test
     SOURCES estimate_cli_test.cc

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <set>
+#include <vector>
 
 namespace yardstick {
 namespace {
@@ -54,6 +55,47 @@ TEST(RngTest, DistributionMoments) {
   EXPECT_NEAR(mean, 1.0, 0.03);
   EXPECT_NEAR(sd, 2.0, 0.03);
   EXPECT_NEAR(usum / kN, 0.5, 0.005);
+}
+
+// Golden values: the generator's outputs for fixed seeds are a contract (runs, training sets
+// and sweeps are reproducible on any platform and standard library), so they are literals here,
+// computed once; a change to core/rng.cc that moves any of them moves every rendered result.
+TEST(RngTest, GoldenItemSeedsAndDraws) {
+  EXPECT_EQ(ItemSeed(7, "train", 3), 0xAF6AF30276E36856ull);
+  EXPECT_EQ(ItemSeed(0, "layout", 0), 0xDE1C15FE9225E9C0ull);
+  Rng item = MakeItemRng(7, "train", 3);
+  EXPECT_EQ(item.NextU64(), 0xFF4F54356000047Cull);
+  EXPECT_EQ(item.NextU64(), 0xA1F42362EB4DD60Aull);
+  EXPECT_EQ(item.NextU64(), 0xA426C5445C2FDC00ull);
+  EXPECT_EQ(item.NextU64(), 0x78A4301D5E4A4A44ull);
+  Rng frame = MakeItemRng(3, "frame", 12345);
+  EXPECT_EQ(frame.NextU64(), 0x8E5698D268E8A8D6ull);
+  EXPECT_EQ(frame.NextU64(), 0xD50F45FA3D1666C9ull);
+  Rng plain(42);
+  EXPECT_EQ(plain.NextU64(), 0x15780B2E0C2EC716ull);
+  EXPECT_EQ(plain.NextU64(), 0x6104D9866D113A7Eull);
+  EXPECT_EQ(plain.NextU64(), 0xAE17533239E499A1ull);
+  EXPECT_EQ(plain.NextU64(), 0xECB8AD4703B360A1ull);
+}
+
+TEST(RngTest, GoldenDistributions) {
+  Rng uniform(1);  // 53 random bits scaled by 2^-53: exact
+  EXPECT_EQ(uniform.Uniform01(), 0x1.67e55eda1f8e2p-1);
+  EXPECT_EQ(uniform.Uniform01(), 0x1.0a76ab2c8e6c9p-1);
+  EXPECT_EQ(uniform.Uniform01(), 0x1.25f12eac10548p-1);
+  Rng integer(1);
+  std::vector<int64_t> draws;
+  for (int i = 0; i < 6; ++i) draws.push_back(integer.UniformInt(-2, 3));
+  EXPECT_EQ(draws, (std::vector<int64_t>{-1, 2, 0, 3, 3, 2}));
+  Rng coin(5);
+  EXPECT_EQ(std::vector<bool>({coin.Bernoulli(0.5), coin.Bernoulli(0.5), coin.Bernoulli(0.5), coin.Bernoulli(0.5)}),
+            (std::vector<bool>{true, false, false, false}));
+  // Box-Muller goes through std::log and std::cos, which a C library may round differently in
+  // the last place: within 4 ulps.
+  Rng normal(42);
+  EXPECT_DOUBLE_EQ(normal.Normal(), -0x1.9cfc3b5554226p+0);
+  EXPECT_DOUBLE_EQ(normal.Normal(), 0x1.9039f092211cbp-1);
+  EXPECT_DOUBLE_EQ(normal.Normal(), 0x1.0409077faf56dp-6);
 }
 
 }  // namespace

@@ -204,11 +204,5 @@ TEST_F(OnnxSegmenterTest, BadSpecsAreInputErrorsNamingTheFile) {
   EXPECT_FALSE(fs::exists(root_ / "r2"));
 }
 
-// With training: the missing dataset; without (-DYARDSTICK_BUILD_TRAINING=OFF): the message
-// that this build has no training. Exit 2 either way.
-TEST(TrainCommand, MissingDatasetOrNoTrainingExitsTwo) {
-  EXPECT_EQ(RunYardstick("train --dataset /nonexistent/yardstick --out /nonexistent/yardstick/model"), 2);
-}
-
 }  // namespace
 }  // namespace yardstick

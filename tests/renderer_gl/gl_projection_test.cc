@@ -7,7 +7,7 @@ namespace {
 
 // The window position of a point must be its OpenCV pixel plus half a pixel (GL pixel centres),
 // rows not mirrored, and window depth near / z.
-TEST(GlProjection, WindowIsOpenCvPixelPlusHalf) {
+TEST(GlProjectionTest, WindowIsOpenCvPixelPlusHalf) {
   CameraModel camera;
   camera.width = 640;
   camera.height = 480;

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <string>
+
 #include "core/error.h"
 
 namespace yardstick {
@@ -9,9 +12,10 @@ namespace {
 
 const std::filesystem::path kAssets = YARDSTICK_ASSETS_DIR;
 
-class ShippedAsset : public ::testing::TestWithParam<const char*> {};
+// Parameterised by the file name of a shipped asset.
+class MeshLoaderTest : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(ShippedAsset, LoadsWithTexturesAndZUpBounds) {
+TEST_P(MeshLoaderTest, LoadsWithTexturesAndZUpBounds) {
   const MeshData mesh = LoadMesh(kAssets / GetParam());
   EXPECT_GT(mesh.triangle_count(), 10u);
   for (const MeshPart& part : mesh.parts) {
@@ -23,14 +27,17 @@ TEST_P(ShippedAsset, LoadsWithTexturesAndZUpBounds) {
   EXPECT_GT(mesh.bounds.sizes().minCoeff(), 0.05);
 }
 
-INSTANTIATE_TEST_SUITE_P(Assets, ShippedAsset,
-                         ::testing::Values("carton.obj", "pallet.obj", "drum.obj", "stacked_load.obj"));
+INSTANTIATE_TEST_SUITE_P(Assets, MeshLoaderTest,
+                         ::testing::Values("carton.obj", "pallet.obj", "drum.obj", "stacked_load.obj"),
+                         [](const auto& info) { return std::filesystem::path(info.param).stem().string(); });
 
-TEST(MeshLoader, StackedLoadHasWoodAndCardboard) { EXPECT_EQ(LoadMesh(kAssets / "stacked_load.obj").parts.size(), 2u); }
+TEST(MeshLoaderTest, StackedLoadHasWoodAndCardboard) {
+  EXPECT_EQ(LoadMesh(kAssets / "stacked_load.obj").parts.size(), 2u);
+}
 
-TEST(MeshLoader, MissingFileIsInputError) { EXPECT_THROW(LoadMesh(kAssets / "no_such_mesh.obj"), InputError); }
+TEST(MeshLoaderTest, MissingFileIsInputError) { EXPECT_THROW(LoadMesh(kAssets / "no_such_mesh.obj"), InputError); }
 
-TEST(MeshLoader, AssetToObjectFitsSizeWithBaseCentreAtOrigin) {
+TEST(MeshLoaderTest, AssetToObjectFitsSizeWithBaseCentreAtOrigin) {
   const Eigen::AlignedBox3d bounds(Eigen::Vector3d(1, 2, 3), Eigen::Vector3d(3, 6, 4));
   const Eigen::Affine3d t = AssetToObject(bounds, Eigen::Vector3d(0.6, 0.4, 0.5));
   const Eigen::Vector3d lo = t * bounds.min(), hi = t * bounds.max();

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <ostream>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
@@ -108,10 +109,12 @@ struct Case {
   Eigen::Vector3d eye;
   Eigen::Vector3d target;
 };
+// gtest prints a parameter in test listings and failures; without this, as raw bytes.
+void PrintTo(const Case& c, std::ostream* out) { *out << c.name; }
 
-class GroundTruthConsistency : public ::testing::TestWithParam<Case> {};
+class RenderGroundTruthTest : public ::testing::TestWithParam<Case> {};
 
-TEST_P(GroundTruthConsistency, MaskCornersMatchProjection) {
+TEST_P(RenderGroundTruthTest, MaskCornersMatchProjection) {
   const Scene scene = OneMarkerScene();
   auto renderer = MakeOsmesaRenderer(scene);
   const Pose T_world_camera = LookAt(GetParam().eye, GetParam().target);
@@ -135,7 +138,7 @@ TEST_P(GroundTruthConsistency, MaskCornersMatchProjection) {
   EXPECT_EQ(cv::countNonZero((view.instance_mask != 0) & (view.instance_mask != 7)), 0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Poses, GroundTruthConsistency,
+INSTANTIATE_TEST_SUITE_P(Poses, RenderGroundTruthTest,
                          ::testing::Values(Case{"overhead", {0.02, -0.03, 0.75}, {0.0, 0.0, 0.0}},
                                            Case{"oblique", {0.35, -0.55, 0.6}, {0.02, 0.01, 0.0}},
                                            Case{"grazing", {0.25, -1.0, 0.33}, {0.0, 0.0, 0.0}}),
@@ -143,7 +146,7 @@ INSTANTIATE_TEST_SUITE_P(Poses, GroundTruthConsistency,
 
 // Depth along the optical axis at pixels on the marker: the ray through the pixel centre meets
 // the marker plane at that camera-frame z.
-TEST(RenderGroundTruth, DepthIsCameraZ) {
+TEST(RenderGroundTruthTest, DepthIsCameraZ) {
   const Scene scene = OneMarkerScene();
   auto renderer = MakeOsmesaRenderer(scene);
   const Pose T_world_camera = LookAt({0.3, -0.5, 0.8}, {0, 0, 0});
@@ -164,7 +167,7 @@ TEST(RenderGroundTruth, DepthIsCameraZ) {
 
 // The printed symbol is the QR matrix, not its mirror image: the colour at each module's
 // projected centre is dark exactly where the symbol is dark.
-TEST(RenderGroundTruth, ModulesMatchSymbol) {
+TEST(RenderGroundTruthTest, ModulesMatchSymbol) {
   const Scene scene = OneMarkerScene();
   auto renderer = MakeOsmesaRenderer(scene);
   const Pose T_world_camera = LookAt({0.05, -0.12, 0.45}, {0, 0, 0});
@@ -187,7 +190,7 @@ TEST(RenderGroundTruth, ModulesMatchSymbol) {
 
 // An object between camera and marker hides part of the mask (depth-tested), and a marker
 // seen from behind is not drawn (printed on one side).
-TEST(RenderGroundTruth, OcclusionAndBackFace) {
+TEST(RenderGroundTruthTest, OcclusionAndBackFace) {
   Scene scene = OneMarkerScene();
   auto open = MakeOsmesaRenderer(scene);
   const Pose T_world_camera = LookAt({0.0, -0.4, 0.8}, {0, 0, 0});
@@ -210,7 +213,7 @@ TEST(RenderGroundTruth, OcclusionAndBackFace) {
 // With lens distortion the backend draws the ideal canvas and the sensor model distorts it: the
 // distorted mask must agree with the exact reference, where the ray of each pixel (through
 // CameraModel's undistortion) meets the symbol.
-TEST(RenderGroundTruth, DistortedMaskMatchesRays) {
+TEST(RenderGroundTruthTest, DistortedMaskMatchesRays) {
   Scene scene = OneMarkerScene();
   scene.camera.distortion = {-0.2, 0.05, 0.001, -0.001, 0.0};
   const Pose T_world_camera = LookAt({0.22, -0.3, 0.42}, {0.08, 0.05, 0.0});  // marker near a corner
@@ -235,7 +238,7 @@ TEST(RenderGroundTruth, DistortedMaskMatchesRays) {
   EXPECT_GT(IoU(binary, reference), 0.97);
 }
 
-TEST(RenderGroundTruth, Deterministic) {
+TEST(RenderGroundTruthTest, Deterministic) {
   Scene scene = OneMarkerScene();
   ObjectSpec load;
   load.asset = std::filesystem::path(YARDSTICK_ASSETS_DIR) / "stacked_load.obj";

@@ -44,7 +44,7 @@ bool Same(const cv::Mat& a, const cv::Mat& b) {
   return a.size() == b.size() && a.type() == b.type() && cv::norm(a, b, cv::NORM_INF) == 0.0;
 }
 
-TEST(SensorModel, SameSeedSameBytesOtherFrameOtherNoise) {
+TEST(SensorModelTest, SameSeedSameBytesOtherFrameOtherNoise) {
   CameraModel camera = SmallCamera();
   camera.distortion = {-0.12, 0.03, 0.001, -0.0005, 0.0};
   const cv::Mat ideal = TestImage({camera.width, camera.height});
@@ -57,7 +57,7 @@ TEST(SensorModel, SameSeedSameBytesOtherFrameOtherNoise) {
   EXPECT_EQ(frame3.type(), CV_8UC3);
 }
 
-TEST(SensorModel, NoiseHasTheRequestedSpread) {
+TEST(SensorModelTest, NoiseHasTheRequestedSpread) {
   SensorSpec spec;
   spec.noise_sigma = 4.0;
   const CameraModel camera = SmallCamera();
@@ -69,7 +69,7 @@ TEST(SensorModel, NoiseHasTheRequestedSpread) {
   EXPECT_NEAR(sd[0], 4.0, 0.2);
 }
 
-TEST(SensorModel, OffIsIdentityWithoutDistortion) {
+TEST(SensorModelTest, OffIsIdentityWithoutDistortion) {
   SensorSpec spec = EverythingOn();
   spec.enabled = false;
   const CameraModel camera = SmallCamera();
@@ -79,7 +79,7 @@ TEST(SensorModel, OffIsIdentityWithoutDistortion) {
   EXPECT_EQ(model.SubframeTimes(1.0).size(), 1u);
 }
 
-TEST(SensorModel, SubframesSpanTheExposureAroundMidExposure) {
+TEST(SensorModelTest, SubframesSpanTheExposureAroundMidExposure) {
   SensorSpec spec;
   spec.exposure_s = 0.01;
   spec.motion_blur_subframes = 4;
@@ -97,7 +97,7 @@ TEST(SensorModel, SubframesSpanTheExposureAroundMidExposure) {
 
 // Lens distortion: the distorted pixel where CameraModel::Project (with distortion) puts a point
 // must show the ideal pixel where the pinhole projection puts it.
-TEST(SensorModel, DistortionRemapAgreesWithProject) {
+TEST(SensorModelTest, DistortionRemapAgreesWithProject) {
   CameraModel camera = SmallCamera();
   camera.distortion = {-0.25, 0.08, 0.002, -0.001, -0.01};
   CameraModel pinhole = camera;
@@ -135,7 +135,7 @@ TEST(SensorModel, DistortionRemapAgreesWithProject) {
 
 // With barrel distortion the image corners see beyond the camera's own pinhole frame: the ideal
 // canvas is larger, and every camera pixel then finds its source inside it.
-TEST(SensorModel, IdealCanvasHoldsEverySource) {
+TEST(SensorModelTest, IdealCanvasHoldsEverySource) {
   CameraModel camera = SmallCamera();
   camera.distortion = {-0.3, 0.09, 0.0, 0.0, 0.0};
   const CameraModel canvas = IdealCanvas(camera);

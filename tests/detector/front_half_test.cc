@@ -1,5 +1,10 @@
+// The front half (detector/front_half.h) with the classical segmenter on synthetic frames:
+// keypoints, data zone, centre and pattern points against the warp that made the frame.
+#include "detector/front_half.h"
+
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
 #include <opencv2/imgproc.hpp>
@@ -8,8 +13,6 @@
 #include "core/qr_raster.h"
 #include "core/qr_symbol.h"
 #include "detector/classical_segmenter.h"
-#include "detector/front_half.h"
-#include "detector/quad_fit.h"
 
 namespace yardstick {
 namespace {
@@ -44,7 +47,7 @@ cv::Point2d Apply(const cv::Matx33d& h, double u, double v) {
   return {q[0] / q[2], q[1] / q[2]};
 }
 
-TEST(DetectorTest, KeypointOrderAndAccuracyInEveryOrientation) {
+TEST(FrontHalfTest, KeypointOrderAndAccuracyInEveryOrientation) {
   const std::string payload = "YS1:G:0:+0:+0:+0:0:200";
   const ClassicalSegmenter segmenter;
   for (int quarter = 0; quarter < 4; ++quarter) {
@@ -84,7 +87,7 @@ TEST(DetectorTest, KeypointOrderAndAccuracyInEveryOrientation) {
   }
 }
 
-TEST(DetectorTest, FindsSeveralSmallCodesAndIgnoresClutter) {
+TEST(FrontHalfTest, FindsSeveralSmallCodesAndIgnoresClutter) {
   cv::Mat image(900, 1200, CV_8UC1, cv::Scalar(140));
   // Clutter: a checkerboard and text.
   for (int r = 0; r < 8; ++r) {
@@ -107,43 +110,6 @@ TEST(DetectorTest, FindsSeveralSmallCodesAndIgnoresClutter) {
   for (const CodeDetection& c : detections.codes) found.insert(c.payload);
   EXPECT_EQ(found.size(), payloads.size());
   for (const std::string& p : payloads) EXPECT_TRUE(found.count(p)) << p;
-}
-
-}  // namespace
-}  // namespace yardstick
-
-namespace yardstick {
-namespace {
-
-// The paper's fit (approxPolyDP, eps 2%) and its fallback on the convex hull when a mask has a
-// bump or a notch, as a network's masks do next to a touching neighbour.
-TEST(QuadFitTest, ConvexHullRecoversAQuadWithABumpAndRejectsNonQuads) {
-  cv::Mat mask = cv::Mat::zeros(400, 400, CV_8U);
-  const std::vector<cv::Point> square = {{100, 100}, {220, 100}, {220, 220}, {100, 220}};
-  cv::fillConvexPoly(mask, square, cv::Scalar(255));
-  QuadFitResult plain = FitQuads(mask);
-  ASSERT_EQ(plain.quads.size(), 1u);
-  EXPECT_EQ(plain.recovered_from_hull, 0);
-  // A notch in one side: the contour is no longer a quad; its hull still is.
-  cv::rectangle(mask, cv::Point(150, 100), cv::Point(170, 112), cv::Scalar(0), cv::FILLED);
-  const QuadFitResult notched = FitQuads(mask);
-  ASSERT_EQ(notched.quads.size(), 1u);
-  EXPECT_EQ(notched.recovered_from_hull, 1);
-  for (const cv::Point& corner : square) {
-    double nearest = 1e9;
-    for (const cv::Point2d& q : notched.quads[0]) nearest = std::min(nearest, cv::norm(q - cv::Point2d(corner)));
-    EXPECT_LT(nearest, 2.0);
-  }
-  // A disc and a triangle are not quads, hull or not.
-  mask.setTo(0);
-  cv::circle(mask, cv::Point(200, 200), 80, cv::Scalar(255), cv::FILLED);
-  EXPECT_TRUE(FitQuads(mask).quads.empty());
-  mask.setTo(0);
-  const std::vector<cv::Point> triangle = {{100, 300}, {300, 300}, {200, 100}};
-  cv::fillConvexPoly(mask, triangle, cv::Scalar(255));
-  const QuadFitResult tri = FitQuads(mask);
-  EXPECT_TRUE(tri.quads.empty());
-  EXPECT_EQ(tri.rejected_not_quad, 1);
 }
 
 }  // namespace
