@@ -90,14 +90,13 @@ int RunAblationCommand(AblationFlags& flags) {
   CheckOutputDirectory(flags.out, flags.overwrite, "--out");
   // Read and check every run before the long work starts.
   std::vector<AblationRun> runs;
-  std::vector<std::vector<TumPose>> trajectories;  // for trajectory.png; empty when the run has none
   std::vector<std::unique_ptr<FrameSource>> sources;
   for (const std::string& run_dir : flags.runs) {
     AblationRun run;
     run.run_dir = run_dir;
     run.truth = ReadRunTruth(run_dir);
     const std::filesystem::path groundtruth = std::filesystem::path(run_dir) / "groundtruth.txt";
-    trajectories.push_back(std::filesystem::exists(groundtruth) ? ReadTumFile(groundtruth) : std::vector<TumPose>{});
+    run.truth_trajectory = std::filesystem::exists(groundtruth) ? ReadTumFile(groundtruth) : std::vector<TumPose>{};
     sources.push_back(OpenRunFolderFrames(run_dir));
     runs.push_back(std::move(run));
   }
@@ -115,15 +114,13 @@ int RunAblationCommand(AblationFlags& flags) {
     WriteDetectionsFile(staged.staging() / ("detections_" + std::to_string(i) + ".jsonl"), runs[i].header,
                         runs[i].frames);
   }
-  const std::vector<AblationCell> cells = RunAblation(runs, flags.options);
-  const std::vector<BeyondPaperRow> beyond = RunBeyondPaperAblation(runs, flags.options);  // docs/best-estimator.md
-  const std::vector<std::string> findings = AblationFindings(cells);
-  const std::string markdown = AblationMarkdown(cells, findings, runs, beyond);
+  const AblationReport report = RunAblationReport(runs, flags.options);
+  const std::string markdown = AblationMarkdown(report);
   WriteFileAtomic(staged.staging() / "ablation.md", markdown);
-  WriteFileAtomic(staged.staging() / "ablation.csv", AblationCsv(cells, beyond));
-  WriteJsonAtomic(staged.staging() / "ablation.json", AblationJson(cells, findings, runs, beyond));
+  WriteFileAtomic(staged.staging() / "ablation.csv", AblationCsv(report));
+  WriteJsonAtomic(staged.staging() / "ablation.json", AblationJson(report));
   std::string plot_names;
-  for (const ReportPlot& plot : AblationPlots(runs, trajectories, cells, flags.options)) {
+  for (const ReportPlot& plot : AblationPlots(report)) {
     WriteFileAtomic(staged.staging() / plot.file_name,
                     std::string_view(reinterpret_cast<const char*>(plot.png.data()), plot.png.size()));
     plot_names += ", " + plot.file_name;

@@ -12,6 +12,7 @@ add_library(yardstick_core
   qr_rectify.cc
   qr_symbol.cc
   rng.cc
+  statistics.cc
 )
 add_library(yardstick::core ALIAS yardstick_core)
 target_include_directories(yardstick_core PUBLIC

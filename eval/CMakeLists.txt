@@ -2,6 +2,7 @@
 # outputs, never on the renderer's GL backend.
 add_library(yardstick_eval
   ablation.cc
+  ablation_tables.cc
   pair_errors.cc
   plot_canvas.cc
   regression_check.cc

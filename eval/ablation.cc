@@ -1,54 +1,112 @@
 #include "eval/ablation.h"
 
 #include <algorithm>
-#include <cstdio>
-#include <sstream>
 
 #include "core/error.h"
 #include "core/pose.h"
+#include "estimator/position/dbscan.h"
 #include "estimator/position_estimator.h"
 
 namespace yardstick {
 namespace {
 
-const AblationCell* Find(const std::vector<AblationCell>& cells, const char* variant_key, KeypointSet keypoints,
-                         PnpMethod pnp) {
-  for (const AblationCell& cell : cells) {
-    if (std::string(cell.variant->key) == variant_key && cell.keypoints == keypoints && cell.pnp == pnp) return &cell;
+// The paper's variants for one solver; the Proposed variant on data-zone keypoints also keeps
+// what the plots draw (trajectories, DBSCAN noise, Fig. 13's pairs), from the same estimates.
+void RunSolverCells(const std::vector<AblationRun>& runs, const AblationOptions& options, PnpMethod pnp,
+                    AblationReport& report) {
+  for (const AblationVariant& variant : kAblationVariants) {
+    for (const KeypointSet keypoints : {KeypointSet::kQuad, KeypointSet::kDataZone}) {
+      EstimatorOptions estimator;
+      estimator.keypoints = keypoints;
+      estimator.pnp = pnp;
+      estimator.use_dbscan = variant.dbscan;
+      estimator.use_correction = variant.correction;
+      estimator.dbscan_eps = options.dbscan_eps;
+      estimator.dbscan_min_pts = options.dbscan_min_pts;
+      const bool for_plots = std::string(variant.key) == "proposed" && keypoints == KeypointSet::kDataZone;
+      AblationCell cell;
+      cell.variant = &variant;
+      cell.keypoints = keypoints;
+      cell.pnp = pnp;
+      std::vector<double> errors;
+      std::vector<EstimateResult> results;
+      for (const AblationRun& run : runs) {
+        EstimateResult result = EstimatePositions(run.header, run.frames, estimator);
+        const ScoreReport score_report = ScoreEstimate(run.truth, ToEstimatedPositions(result.inventory));
+        for (const CodeScore& score : score_report.codes) {
+          if (score.error_m) errors.push_back(*score.error_m);
+          cell.per_code.push_back(score);
+          cell.per_code_run.push_back(run.run_dir.string());
+        }
+        cell.codes += static_cast<int>(score_report.codes.size());
+        if (for_plots) results.push_back(std::move(result));
+      }
+      cell.errors = ComputeErrorStats(errors);
+      report.cells.push_back(std::move(cell));
+      if (!for_plots) continue;
+      int located = 0;
+      for (const EstimateResult& result : results) {
+        for (const InventoryEstimate& e : result.inventory) located += e.status == InventoryStatus::kOk;
+      }
+      PairErrorOptions sampling;
+      sampling.max_pairs_per_code = std::max<int64_t>(20, options.pair_sample_points / std::max(1, located));
+      for (size_t r = 0; r < runs.size(); ++r) {
+        ProposedSolverRun proposed;
+        proposed.pnp = pnp;
+        for (const FrameEstimate& frame : results[r].frames) {
+          if (frame.pose.status != FramePoseStatus::kOk) continue;
+          TrajectoryPoint point;
+          point.frame_index = frame.frame_index;
+          point.drone_position = frame.pose.drone_position;
+          for (const FrameCodeEstimate& code : frame.codes) point.dbscan_noise |= code.label == kDbscanNoise;
+          proposed.trajectory.push_back(point);
+        }
+        proposed.pairs =
+            TriangulationPairErrors(runs[r].header, runs[r].frames, results[r], estimator, runs[r].truth, sampling);
+        for (const InventoryEstimate& e : results[r].inventory) {
+          if (e.status != InventoryStatus::kOk) continue;
+          proposed.pairs_total += e.pairs_used;
+          ++proposed.located;
+        }
+        report.runs[r].proposed.push_back(std::move(proposed));
+      }
+    }
   }
-  return nullptr;
 }
 
-std::string Fixed(double v, int digits = 4) {
-  char text[64];
-  std::snprintf(text, sizeof(text), "%.*f", digits, v);
-  return text;
-}
-
-Json PerCodeJson(const std::vector<CodeScore>& scores, const std::vector<std::string>& runs, bool with_mahalanobis) {
-  Json per_code = Json::array();
-  for (size_t i = 0; i < scores.size(); ++i) {
-    const CodeScore& s = scores[i];
-    Json code = {{"run", runs[i]},
-                 {"marker", s.marker_id},
-                 {"payload", s.payload},
-                 {"status", s.status},
-                 {"error_m", s.error_m ? Json(*s.error_m) : Json(nullptr)}};
-    if (with_mahalanobis) code["mahalanobis2"] = s.mahalanobis2 ? Json(*s.mahalanobis2) : Json(nullptr);
-    per_code.push_back(std::move(code));
+// The beyond-paper rows, scored; flips against each run's truth trajectory where it has one.
+void RunBeyondPaperRows(const std::vector<AblationRun>& runs, std::vector<BeyondPaperRow>& rows) {
+  for (BeyondPaperRow& row : rows) {
+    std::vector<double> errors;
+    for (const AblationRun& run : runs) {
+      const EstimateResult result = EstimatePositions(run.header, run.frames, row.options);
+      const ScoreReport report = ScoreEstimate(run.truth, ToEstimatedPositions(result.inventory));
+      for (const CodeScore& score : report.codes) {
+        if (score.error_m) errors.push_back(*score.error_m);
+        if (score.mahalanobis2) {
+          ++row.with_covariance;
+          row.inside_95 += *score.mahalanobis2 <= kChiSquare3Dof95;
+        }
+        row.per_code.push_back(score);
+        row.per_code_run.push_back(run.run_dir.string());
+      }
+      row.codes += static_cast<int>(report.codes.size());
+      const std::vector<TumPose>& trajectory = run.truth_trajectory;
+      for (const FrameEstimate& frame : result.frames) {
+        const FramePose& pose = frame.pose;
+        if (pose.status != FramePoseStatus::kOk || !pose.has_alternative) continue;
+        if (frame.frame_index < 0 || frame.frame_index >= static_cast<int>(trajectory.size())) continue;
+        const Eigen::Matrix3d& truth = trajectory[frame.frame_index].T_world_camera.linear();
+        ++row.frames_with_alternative;
+        row.flips += RotationAngle(pose.T_world_camera.linear(), truth) >
+                     RotationAngle(pose.T_world_camera_alternative.linear(), truth);
+      }
+    }
+    row.errors = ComputeErrorStats(errors);
   }
-  return per_code;
 }
 
 }  // namespace
-
-std::vector<PnpMethod> SolversOf(const std::vector<AblationCell>& cells) {
-  std::vector<PnpMethod> solvers;
-  for (const AblationCell& cell : cells) {
-    if (std::find(solvers.begin(), solvers.end(), cell.pnp) == solvers.end()) solvers.push_back(cell.pnp);
-  }
-  return solvers;
-}
 
 PaperFigure PaperTable2(const AblationVariant& variant, KeypointSet keypoints) {
   const bool quad = keypoints == KeypointSet::kQuad;
@@ -64,42 +122,8 @@ void AblationOptions::Check() const {
   if (!(dbscan_eps > 0.0)) throw InputError("--dbscan-eps = " + std::to_string(dbscan_eps) + ": must be positive");
   if (dbscan_min_pts < 1)
     throw InputError("--dbscan-min-pts = " + std::to_string(dbscan_min_pts) + ": must be at least 1");
-}
-
-std::vector<AblationCell> RunAblation(const std::vector<AblationRun>& runs, const AblationOptions& options) {
-  options.Check();
-  std::vector<AblationCell> cells;
-  for (const PnpMethod pnp : options.pnp) {
-    for (const AblationVariant& variant : kAblationVariants) {
-      for (const KeypointSet keypoints : {KeypointSet::kQuad, KeypointSet::kDataZone}) {
-        EstimatorOptions estimator;
-        estimator.keypoints = keypoints;
-        estimator.pnp = pnp;
-        estimator.use_dbscan = variant.dbscan;
-        estimator.use_correction = variant.correction;
-        estimator.dbscan_eps = options.dbscan_eps;
-        estimator.dbscan_min_pts = options.dbscan_min_pts;
-        AblationCell cell;
-        cell.variant = &variant;
-        cell.keypoints = keypoints;
-        cell.pnp = pnp;
-        std::vector<double> errors;
-        for (const AblationRun& run : runs) {
-          const EstimateResult result = EstimatePositions(run.header, run.frames, estimator);
-          const ScoreReport report = ScoreEstimate(run.truth, ToEstimatedPositions(result.inventory));
-          for (const CodeScore& score : report.codes) {
-            if (score.error_m) errors.push_back(*score.error_m);
-            cell.per_code.push_back(score);
-            cell.per_code_run.push_back(run.run_dir.string());
-          }
-          cell.codes += static_cast<int>(report.codes.size());
-        }
-        cell.errors = ComputeErrorStats(errors);
-        cells.push_back(std::move(cell));
-      }
-    }
-  }
-  return cells;
+  if (pair_sample_points < 1)
+    throw InputError("pair_sample_points = " + std::to_string(pair_sample_points) + ": must be at least 1");
 }
 
 std::vector<BeyondPaperRow> BeyondPaperRows(const AblationOptions& options) {
@@ -137,248 +161,24 @@ std::vector<BeyondPaperRow> BeyondPaperRows(const AblationOptions& options) {
   return rows;
 }
 
-std::vector<BeyondPaperRow> RunBeyondPaperAblation(const std::vector<AblationRun>& runs,
-                                                   const AblationOptions& options) {
+AblationReport RunAblationReport(const std::vector<AblationRun>& runs, const AblationOptions& options) {
   options.Check();
-  std::vector<std::vector<TumPose>> trajectories;
+  AblationReport report;
+  report.options = options;
   for (const AblationRun& run : runs) {
-    const std::filesystem::path groundtruth = run.run_dir / "groundtruth.txt";
-    std::error_code ec;
-    trajectories.push_back(std::filesystem::is_regular_file(groundtruth, ec) ? ReadTumFile(groundtruth)
-                                                                             : std::vector<TumPose>{});
+    AblationRunResults results;
+    results.run_dir = run.run_dir;
+    results.frames = run.frames.size();
+    results.segmenter = run.header.segmenter;
+    results.truth_trajectory = run.truth_trajectory;
+    report.runs.push_back(std::move(results));
   }
-  std::vector<BeyondPaperRow> rows = BeyondPaperRows(options);
-  for (BeyondPaperRow& row : rows) {
-    std::vector<double> errors;
-    for (size_t r = 0; r < runs.size(); ++r) {
-      const AblationRun& run = runs[r];
-      const EstimateResult result = EstimatePositions(run.header, run.frames, row.options);
-      const ScoreReport report = ScoreEstimate(run.truth, ToEstimatedPositions(result.inventory));
-      for (const CodeScore& score : report.codes) {
-        if (score.error_m) errors.push_back(*score.error_m);
-        if (score.mahalanobis2) {
-          ++row.with_covariance;
-          row.inside_95 += *score.mahalanobis2 <= kChiSquare3Dof95;
-        }
-        row.per_code.push_back(score);
-        row.per_code_run.push_back(run.run_dir.string());
-      }
-      row.codes += static_cast<int>(report.codes.size());
-      for (const FrameEstimate& frame : result.frames) {
-        const FramePose& pose = frame.pose;
-        if (pose.status != FramePoseStatus::kOk || !pose.has_alternative) continue;
-        if (frame.frame_index < 0 || frame.frame_index >= static_cast<int>(trajectories[r].size())) continue;
-        const Eigen::Matrix3d& truth = trajectories[r][frame.frame_index].T_world_camera.linear();
-        ++row.frames_with_alternative;
-        row.flips += RotationAngle(pose.T_world_camera.linear(), truth) >
-                     RotationAngle(pose.T_world_camera_alternative.linear(), truth);
-      }
-    }
-    row.errors = ComputeErrorStats(errors);
-  }
-  return rows;
-}
-
-std::vector<std::string> BeyondPaperFindings(const std::vector<AblationCell>& cells,
-                                             const std::vector<BeyondPaperRow>& rows) {
-  std::vector<std::string> findings;
-  if (rows.empty()) return findings;
-  const BeyondPaperRow& best = rows.back();
-  // The paper's Proposed on data zone, the better of the solvers in the table.
-  const AblationCell* reference = nullptr;
-  for (const AblationCell& cell : cells) {
-    if (std::string(cell.variant->key) != "proposed" || cell.keypoints != KeypointSet::kDataZone ||
-        cell.errors.count == 0)
-      continue;
-    if (!reference || cell.errors.mean < reference->errors.mean) reference = &cell;
-  }
-  if (reference && best.errors.count > 0) {
-    const double proposed = reference->errors.mean;
-    const double target = proposed < 0.02 ? proposed / 2.0 : std::min(0.03, proposed / 4.0);
-    findings.push_back("best method: mean " + Fixed(best.errors.mean) + " m vs Proposed (data zone, " +
-                       std::string(ToString(reference->pnp)) + ") " + Fixed(proposed) + " m: " +
-                       Fixed(proposed / std::max(best.errors.mean, 1e-12), 1) + "x better; target <= " + Fixed(target) +
-                       " m (" + (proposed < 0.02 ? "1/2, Proposed under 2 cm" : "1/4 and <= 0.03 m") +
-                       "): " + (best.errors.mean <= target ? "met" : "not met"));
-  }
-  if (best.with_covariance > 0) {
-    findings.push_back("best method: " + std::to_string(best.inside_95) + " of " +
-                       std::to_string(best.with_covariance) + " located codes (" + Fixed(100.0 * best.coverage(), 1) +
-                       "%) lie inside their 95% ellipsoid (target 90-99%)");
-  }
-  for (const BeyondPaperRow& row : rows) {
-    if (row.frames_with_alternative == 0) continue;
-    findings.push_back(row.name + ": planar-pose flips " + std::to_string(row.flips) + " of " +
-                       std::to_string(row.frames_with_alternative) + " frames with two solutions (" +
-                       Fixed(100.0 * row.flip_rate(), 2) + "%)");
-  }
-  return findings;
-}
-
-std::vector<std::string> AblationFindings(const std::vector<AblationCell>& cells) {
-  std::vector<std::string> findings;
-  for (const PnpMethod pnp : SolversOf(cells)) {
-    const std::string solver(ToString(pnp));
-    const AblationCell* pq = Find(cells, "proposed", KeypointSet::kQuad, pnp);
-    const AblationCell* pd = Find(cells, "proposed", KeypointSet::kDataZone, pnp);
-    const AblationCell* bd = Find(cells, "base", KeypointSet::kDataZone, pnp);
-    const AblationCell* bq = Find(cells, "base", KeypointSet::kQuad, pnp);
-    if (!pq || !pd || !bd || !bq) continue;
-    const auto verdict = [](bool yes) { return yes ? std::string("yes") : std::string("no"); };
-    findings.push_back(solver + ": data zone better than quad (Proposed)? " +
-                       verdict(pd->errors.count > 0 && pd->errors.mean < pq->errors.mean) + " (" +
-                       Fixed(pd->errors.mean) + " vs " + Fixed(pq->errors.mean) + " m)");
-    findings.push_back(solver + ": Proposed <= Base (data zone)? " +
-                       verdict(pd->errors.count > 0 && pd->errors.mean <= bd->errors.mean) + " (" +
-                       Fixed(pd->errors.mean) + " vs " + Fixed(bd->errors.mean) + " m)");
-    findings.push_back(solver + ": Proposed <= Base (quad)? " +
-                       verdict(pq->errors.count > 0 && pq->errors.mean <= bq->errors.mean) + " (" +
-                       Fixed(pq->errors.mean) + " vs " + Fixed(bq->errors.mean) + " m)");
-    findings.push_back(solver + ": codes located (Proposed, data zone): " + std::to_string(pd->errors.count) + " of " +
-                       std::to_string(pd->codes));
-  }
-  return findings;
-}
-
-std::string AblationMarkdown(const std::vector<AblationCell>& cells, const std::vector<std::string>& findings,
-                             const std::vector<AblationRun>& runs, const std::vector<BeyondPaperRow>& beyond) {
-  std::ostringstream md;
-  md << "# Ablation (the paper's Table 2 layout)\n\n";
-  md << "Error of the estimated inventory positions in metres, pooled over every inventory code of " << runs.size()
-     << " run(s), one sample per code located. Paper: Yoon et al. 2023, Table 2.\n\n";
-  for (const PnpMethod pnp : SolversOf(cells)) {
-    md << "## PnP: " << ToString(pnp) << "\n\n";
-    md << "| Variant | Quad mean | Quad SD | Data zone mean | Data zone SD | located (quad / data zone) | Paper quad "
-          "mean / SD | Paper data zone mean / SD |\n";
-    md << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
-    for (const AblationVariant& variant : kAblationVariants) {
-      const AblationCell* q = Find(cells, variant.key, KeypointSet::kQuad, pnp);
-      const AblationCell* d = Find(cells, variant.key, KeypointSet::kDataZone, pnp);
-      const PaperFigure pq = PaperTable2(variant, KeypointSet::kQuad);
-      const PaperFigure pd = PaperTable2(variant, KeypointSet::kDataZone);
-      md << "| " << variant.name << " | " << Fixed(q->errors.mean) << " | " << Fixed(q->errors.sd) << " | "
-         << Fixed(d->errors.mean) << " | " << Fixed(d->errors.sd) << " | " << q->errors.count << "/" << q->codes
-         << " / " << d->errors.count << "/" << d->codes << " | " << Fixed(pq.mean) << " / " << Fixed(pq.sd) << " | "
-         << Fixed(pd.mean) << " / " << Fixed(pd.sd) << " |\n";
-    }
-    md << "\n";
-  }
-  if (!beyond.empty()) {
-    md << "## Beyond the paper (cumulative switches on Proposed, data zone, IPPE)\n\n";
-    md << "Each row adds one switch to the row above (docs/best-estimator.md). Coverage: share of located codes "
-          "whose true error lies inside their 95% ellipsoid (Mahalanobis^2 <= 7.815). Flips: frames whose pose is "
-          "farther from the true camera rotation than IPPE's other solution.\n\n";
-    md << "| Row | mean | SD | median | p90 | max | located | inside 95% ellipsoid | flips |\n";
-    md << "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
-    for (const BeyondPaperRow& row : beyond) {
-      const ErrorStats& e = row.errors;
-      md << "| " << row.name << " | " << Fixed(e.mean) << " | " << Fixed(e.sd) << " | " << Fixed(e.median) << " | "
-         << Fixed(e.p90) << " | " << Fixed(e.max) << " | " << e.count << "/" << row.codes << " | ";
-      if (row.with_covariance > 0) {
-        md << row.inside_95 << "/" << row.with_covariance << " (" << Fixed(100.0 * row.coverage(), 1) << "%)";
-      } else {
-        md << "-";
-      }
-      md << " | ";
-      if (row.frames_with_alternative > 0) {
-        md << row.flips << "/" << row.frames_with_alternative << " (" << Fixed(100.0 * row.flip_rate(), 2) << "%)";
-      } else {
-        md << "-";
-      }
-      md << " |\n";
-    }
-    md << "\n";
-  }
-  md << "## Findings\n\n";
-  for (const std::string& f : findings) md << "- " << f << "\n";
-  for (const std::string& f : BeyondPaperFindings(cells, beyond)) md << "- " << f << "\n";
-  md << "\n## Runs\n\n";
-  for (const AblationRun& run : runs) {
-    md << "- `" << run.run_dir.string() << "`: " << run.frames.size() << " frames, segmenter " << run.header.segmenter
-       << "\n";
-  }
-  return md.str();
-}
-
-std::string AblationCsv(const std::vector<AblationCell>& cells, const std::vector<BeyondPaperRow>& beyond) {
-  std::ostringstream csv;
-  csv << "variant,keypoints,pnp,mean_m,sd_m,median_m,p90_m,max_m,located,codes,paper_mean_m,paper_sd_m\n";
-  for (const AblationCell& cell : cells) {
-    const PaperFigure paper = PaperTable2(*cell.variant, cell.keypoints);
-    const ErrorStats& e = cell.errors;
-    csv << cell.variant->key << "," << ToString(cell.keypoints) << "," << ToString(cell.pnp) << "," << Fixed(e.mean, 6)
-        << "," << Fixed(e.sd, 6) << "," << Fixed(e.median, 6) << "," << Fixed(e.p90, 6) << "," << Fixed(e.max, 6) << ","
-        << e.count << "," << cell.codes << "," << Fixed(paper.mean) << "," << Fixed(paper.sd) << "\n";
-  }
-  for (const BeyondPaperRow& row : beyond) {
-    const ErrorStats& e = row.errors;
-    csv << "beyond/" << row.key << "," << ToString(row.options.keypoints) << "," << ToString(row.options.pnp) << ","
-        << Fixed(e.mean, 6) << "," << Fixed(e.sd, 6) << "," << Fixed(e.median, 6) << "," << Fixed(e.p90, 6) << ","
-        << Fixed(e.max, 6) << "," << e.count << "," << row.codes << ",,\n";
-  }
-  return csv.str();
-}
-
-namespace {
-
-// The error statistics every ablation row carries, for the table and the regression check.
-Json StatsJson(const ErrorStats& e, int codes) {
-  return {{"mean_m", e.mean}, {"sd_m", e.sd},       {"median_m", e.median}, {"p90_m", e.p90},
-          {"max_m", e.max},   {"located", e.count}, {"codes", codes}};
-}
-
-}  // namespace
-
-Json AblationJson(const std::vector<AblationCell>& cells, const std::vector<std::string>& findings,
-                  const std::vector<AblationRun>& runs, const std::vector<BeyondPaperRow>& beyond) {
-  Json rows = Json::array();
-  for (const AblationCell& cell : cells) {
-    const PaperFigure paper = PaperTable2(*cell.variant, cell.keypoints);
-    const Json per_code = PerCodeJson(cell.per_code, cell.per_code_run, /*with_mahalanobis=*/false);
-    rows.push_back({{"variant", cell.variant->key},
-                    {"keypoints", std::string(ToString(cell.keypoints))},
-                    {"pnp", std::string(ToString(cell.pnp))}});
-    rows.back().update(StatsJson(cell.errors, cell.codes));
-    rows.back()["paper"] = {{"mean_m", paper.mean}, {"sd_m", paper.sd}};
-    rows.back()["per_code"] = per_code;
-  }
-  Json run_list = Json::array();
-  for (const AblationRun& run : runs) {
-    run_list.push_back(
-        {{"run", run.run_dir.string()}, {"frames", run.frames.size()}, {"segmenter", run.header.segmenter}});
-  }
-  Json out = {
-      {"format", "yardstick-ablation"}, {"version", 1}, {"runs", run_list}, {"cells", rows}, {"findings", findings}};
-  if (!beyond.empty()) {
-    Json extra = Json::array();
-    for (const BeyondPaperRow& row : beyond) {
-      const Json per_code = PerCodeJson(row.per_code, row.per_code_run, /*with_mahalanobis=*/true);
-      extra.push_back({{"key", row.key},
-                       {"name", row.name},
-                       {"keypoints", std::string(ToString(row.options.keypoints))},
-                       {"pnp", std::string(ToString(row.options.pnp))},
-                       {"position", std::string(ToString(row.options.position))},
-                       {"disambiguate_pose", row.options.disambiguate_pose},
-                       {"refine_pose", row.options.refine_pose},
-                       {"fuse_code_pose", row.options.fuse_code_pose},
-                       {"consensus", row.options.reprojection_consensus},
-                       {"all_references", row.options.references.all_references}});
-      Json& entry = extra.back();
-      entry.update(StatsJson(row.errors, row.codes));
-      entry["with_covariance"] = row.with_covariance;
-      entry["inside_95"] = row.inside_95;
-      entry["coverage"] = row.coverage();
-      entry["flips"] = row.flips;
-      entry["frames_with_alternative"] = row.frames_with_alternative;
-      entry["flip_rate"] = row.flip_rate();
-      entry["per_code"] = per_code;
-    }
-    out["beyond_paper"] = std::move(extra);
-    Json all_findings = out["findings"];
-    for (const std::string& f : BeyondPaperFindings(cells, beyond)) all_findings.push_back(f);
-    out["findings"] = std::move(all_findings);
-  }
-  return out;
+  for (const PnpMethod pnp : options.pnp) RunSolverCells(runs, options, pnp, report);
+  report.beyond = BeyondPaperRows(options);  // docs/design/best-estimator.md
+  RunBeyondPaperRows(runs, report.beyond);
+  report.findings = AblationFindings(report.cells);
+  report.beyond_findings = BeyondPaperFindings(report.cells, report.beyond);
+  return report;
 }
 
 }  // namespace yardstick

@@ -1,13 +1,18 @@
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "core/json_io.h"
+#include "core/pose.h"
 #include "estimator/detection.h"
 #include "estimator/pose/pnp.h"
 #include "estimator/position_estimator.h"
+#include "eval/pair_errors.h"
 #include "eval/run_truth.h"
 #include "eval/score.h"
 
@@ -40,6 +45,7 @@ struct AblationRun {
   DetectionsHeader header;
   std::vector<FrameDetections> frames;
   std::vector<TruthMarker> truth;
+  std::vector<TumPose> truth_trajectory;  // groundtruth.txt, one pose per frame; empty when the run has none
 };
 
 struct AblationCell {
@@ -56,11 +62,11 @@ struct AblationOptions {
   std::vector<PnpMethod> pnp = {PnpMethod::kEpnp, PnpMethod::kIppe};
   double dbscan_eps = 0.2;
   int dbscan_min_pts = 3;
+  // Fig. 13's sample: about this many ray pairs per solver, spread over the located codes (at
+  // least 20 a code), so a long flight's pairs stay plottable.
+  int pair_sample_points = 20000;
   void Check() const;
 };
-
-// Eight variants (4 x quad/data zone) for each PnP solver, from the runs' detections alone.
-std::vector<AblationCell> RunAblation(const std::vector<AblationRun>& runs, const AblationOptions& options);
 
 // Beyond the paper (docs/design/best-estimator.md): rows that add one switch at a time, cumulatively,
 // on top of Proposed / data zone / IPPE, on the same runs and detections as the cells above.
@@ -74,7 +80,7 @@ struct BeyondPaperRow {
   int inside_95 = 0;        // ... whose true error lies inside their 95% ellipsoid
   // Planar-pose flips against ground truth: frames whose pose is farther from the true camera
   // rotation than IPPE's other solution, of the frames with two solutions (runs with a
-  // groundtruth.txt only).
+  // truth trajectory only).
   int flips = 0;
   int frames_with_alternative = 0;
   std::vector<CodeScore> per_code;
@@ -89,9 +95,46 @@ struct BeyondPaperRow {
 // + Ceres pose refinement, + O(n) rays, + Ceres reprojection position, + the inventory code's own
 // pose, + reprojection consensus, + every reference code (= `--method best`).
 std::vector<BeyondPaperRow> BeyondPaperRows(const AblationOptions& options);
-// Runs them (reads each run's groundtruth.txt for the flip rate when it exists).
-std::vector<BeyondPaperRow> RunBeyondPaperAblation(const std::vector<AblationRun>& runs,
-                                                   const AblationOptions& options);
+
+// A frame the Proposed variant (data zone) posed: what trajectory.png draws.
+struct TrajectoryPoint {
+  int frame_index = 0;
+  Eigen::Vector3d drone_position = Eigen::Vector3d::Zero();  // world
+  bool dbscan_noise = false;  // DBSCAN labelled the frame noise for at least one inventory code
+};
+
+// The Proposed variant with data-zone keypoints on one run with one solver: the cell's own
+// estimate, kept for the plots.
+struct ProposedSolverRun {
+  PnpMethod pnp = PnpMethod::kEpnp;
+  std::vector<TrajectoryPoint> trajectory;  // posed frames, in frame order
+  std::vector<PairError> pairs;             // Fig. 13's sample (options.pair_sample_points)
+  int64_t pairs_total = 0;                  // pairs the located codes' triangulations averaged
+  int located = 0;                          // inventory codes located
+};
+
+// What the report keeps of a run: no detections, no images.
+struct AblationRunResults {
+  std::filesystem::path run_dir;
+  size_t frames = 0;
+  std::string segmenter;
+  std::vector<TumPose> truth_trajectory;
+  std::vector<ProposedSolverRun> proposed;  // one per options.pnp entry, in that order
+};
+
+// Everything `eval ablation` writes: the tables and the plots only draw it.
+struct AblationReport {
+  AblationOptions options;
+  std::vector<AblationCell> cells;  // per solver: 4 variants x quad / data zone
+  std::vector<BeyondPaperRow> beyond;
+  std::vector<std::string> findings;         // AblationFindings(cells)
+  std::vector<std::string> beyond_findings;  // BeyondPaperFindings(cells, beyond)
+  std::vector<AblationRunResults> runs;      // input order
+};
+
+// Runs each estimator configuration once per run: the eight variants (4 x quad / data zone)
+// for each PnP solver and the beyond-paper rows, from the runs' detections alone.
+AblationReport RunAblationReport(const std::vector<AblationRun>& runs, const AblationOptions& options);
 
 // The qualitative checks, as sentences: data zone better than quad? Proposed <= Base? ...
 std::vector<std::string> AblationFindings(const std::vector<AblationCell>& cells);
@@ -104,12 +147,10 @@ std::vector<std::string> BeyondPaperFindings(const std::vector<AblationCell>& ce
                                              const std::vector<BeyondPaperRow>& rows);
 
 // ablation.md (Table 2 layout, the paper's figures beside ours), ablation.csv, ablation.json;
-// with `beyond` rows, a section after Table 2, rows after the cells in the CSV (variant
+// with beyond-paper rows, a section after Table 2, rows after the cells in the CSV (variant
 // `beyond/<key>`, no paper figures) and a `beyond_paper` list in the JSON.
-std::string AblationMarkdown(const std::vector<AblationCell>& cells, const std::vector<std::string>& findings,
-                             const std::vector<AblationRun>& runs, const std::vector<BeyondPaperRow>& beyond = {});
-std::string AblationCsv(const std::vector<AblationCell>& cells, const std::vector<BeyondPaperRow>& beyond = {});
-Json AblationJson(const std::vector<AblationCell>& cells, const std::vector<std::string>& findings,
-                  const std::vector<AblationRun>& runs, const std::vector<BeyondPaperRow>& beyond = {});
+std::string AblationMarkdown(const AblationReport& report);
+std::string AblationCsv(const AblationReport& report);
+Json AblationJson(const AblationReport& report);
 
 }  // namespace yardstick

@@ -11,6 +11,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/image_io.h"
+#include "core/statistics.h"
 
 namespace yardstick {
 
@@ -153,15 +154,9 @@ ChartBox BoxOf(std::vector<double> values, double x, double width, Rgb colour) {
   values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); }), values.end());
   if (values.empty()) return box;
   std::sort(values.begin(), values.end());
-  const auto quantile = [&](double q) {
-    const double at = q * (values.size() - 1);
-    const size_t lo = static_cast<size_t>(std::floor(at));
-    const size_t hi = std::min(lo + 1, values.size() - 1);
-    return values[lo] + (values[hi] - values[lo]) * (at - lo);
-  };
-  box.q1 = quantile(0.25);
-  box.median = quantile(0.5);
-  box.q3 = quantile(0.75);
+  box.q1 = Quantile(values, 0.25);
+  box.median = Quantile(values, 0.5);
+  box.q3 = Quantile(values, 0.75);
   const double iqr = box.q3 - box.q1;
   box.whisker_low = box.q1;
   box.whisker_high = box.q3;

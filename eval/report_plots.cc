@@ -8,9 +8,7 @@
 #include <set>
 #include <tuple>
 
-#include "estimator/position/dbscan.h"
-#include "estimator/position_estimator.h"
-#include "eval/pair_errors.h"
+#include "core/statistics.h"
 #include "eval/plot_canvas.h"
 
 namespace yardstick {
@@ -47,24 +45,6 @@ std::string SolverName(PnpMethod pnp) {
 double Jitter(int k) {
   const double v = (k + 1) * 0.6180339887498949;
   return v - std::floor(v) - 0.5;
-}
-
-double Median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-EstimatorOptions ProposedDataZone(const AblationOptions& options, PnpMethod pnp) {
-  EstimatorOptions estimator;
-  estimator.keypoints = KeypointSet::kDataZone;
-  estimator.pnp = pnp;
-  estimator.use_dbscan = true;
-  estimator.use_correction = true;
-  estimator.dbscan_eps = options.dbscan_eps;
-  estimator.dbscan_min_pts = options.dbscan_min_pts;
-  return estimator;
 }
 
 // "data zone, IPPE" for the row keys "datazone", "ippe".
@@ -111,7 +91,8 @@ std::string RunName(const std::filesystem::path& run_dir) {
 
 }  // namespace
 
-std::vector<uint8_t> AblationErrorsPlot(const std::vector<AblationCell>& cells) {
+std::vector<uint8_t> AblationErrorsPlot(const AblationReport& report) {
+  const std::vector<AblationCell>& cells = report.cells;
   Chart chart;
   chart.title = "Per-code position error of each variant";
   const std::vector<PnpMethod> solvers = SolversOf(cells);
@@ -208,8 +189,8 @@ std::vector<uint8_t> AblationErrorsPlot(const std::vector<AblationCell>& cells) 
   return RenderChartPng(chart);
 }
 
-std::vector<uint8_t> PairsSinVsErrorPlot(const std::vector<AblationRun>& runs, const AblationOptions& options,
-                                         int max_points) {
+std::vector<uint8_t> PairsSinVsErrorPlot(const AblationReport& report) {
+  const AblationOptions& options = report.options;
   Chart chart;
   chart.title = "Pair error against sin of the pair angle (the paper's Fig. 13 view)";
   chart.subtitle =
@@ -228,28 +209,15 @@ std::vector<uint8_t> PairsSinVsErrorPlot(const std::vector<AblationRun>& runs, c
   std::vector<PanelData> data(n_solvers);
   std::vector<double> all_errors;
   for (int p = 0; p < n_solvers; ++p) {
-    const EstimatorOptions estimator = ProposedDataZone(options, options.pnp[p]);
-    std::vector<EstimateResult> results;
-    int located = 0;
-    for (const AblationRun& run : runs) {
-      results.push_back(EstimatePositions(run.header, run.frames, estimator));
-      for (const InventoryEstimate& e : results.back().inventory) located += e.status == InventoryStatus::kOk;
-    }
-    PairErrorOptions sampling;
-    sampling.max_pairs_per_code = std::max<int64_t>(20, max_points / std::max(1, located));
-    for (size_t r = 0; r < runs.size(); ++r) {
-      const std::vector<PairError> pairs =
-          TriangulationPairErrors(runs[r].header, runs[r].frames, results[r], estimator, runs[r].truth, sampling);
-      for (const PairError& e : pairs) {
+    for (const AblationRunResults& run : report.runs) {
+      if (static_cast<size_t>(p) >= run.proposed.size()) continue;
+      const ProposedSolverRun& proposed = run.proposed[p];
+      for (const PairError& e : proposed.pairs) {
         data[p].sin.push_back(e.sin_angle);
         data[p].error.push_back(e.error_m);
       }
-      for (const InventoryEstimate& e : results[r].inventory) {
-        if (e.status == InventoryStatus::kOk) {
-          data[p].pairs_total += e.pairs_used;
-          ++data[p].codes;
-        }
-      }
+      data[p].pairs_total += proposed.pairs_total;
+      data[p].codes += proposed.located;
     }
     all_errors.insert(all_errors.end(), data[p].error.begin(), data[p].error.end());
   }
@@ -300,11 +268,10 @@ std::vector<uint8_t> PairsSinVsErrorPlot(const std::vector<AblationRun>& runs, c
     for (int b = 0; b < kBins; ++b) {
       if (bins[b].size() < enough) continue;
       std::sort(bins[b].begin(), bins[b].end());
-      const auto quantile = [&](double q) { return bins[b][static_cast<size_t>(q * (bins[b].size() - 1))]; };
       median.x.push_back((b + 0.5) * x_max / kBins);
-      median.y.push_back(Median(bins[b]));
-      median.y_low.push_back(quantile(0.1));
-      median.y_high.push_back(quantile(0.9));
+      median.y.push_back(Quantile(bins[b], 0.5));
+      median.y_low.push_back(Quantile(bins[b], 0.1));
+      median.y_high.push_back(Quantile(bins[b], 0.9));
     }
     panel.series = {points, median};
     chart.panels.push_back(std::move(panel));
@@ -312,8 +279,10 @@ std::vector<uint8_t> PairsSinVsErrorPlot(const std::vector<AblationRun>& runs, c
   return RenderChartPng(chart);
 }
 
-std::vector<uint8_t> TrajectoryPlot(const AblationRun& run, const std::vector<TumPose>& truth,
-                                    const AblationOptions& options) {
+std::vector<uint8_t> TrajectoryPlot(const AblationReport& report, size_t run_index) {
+  const AblationOptions& options = report.options;
+  const AblationRunResults& run = report.runs.at(run_index);
+  const std::vector<TumPose>& truth = run.truth_trajectory;
   Chart chart;
   chart.title = "Drone trajectory from the ground code against ground truth: " + RunName(run.run_dir);
   chart.subtitle = truth.empty() ? "Data-zone keypoints. No groundtruth.txt in the run folder."
@@ -334,9 +303,7 @@ std::vector<uint8_t> TrajectoryPlot(const AblationRun& run, const std::vector<Tu
     ty.push_back(p.T_world_camera.translation().y());
     tz.push_back(p.T_world_camera.translation().z());
   }
-  for (int p = 0; p < n_solvers; ++p) {
-    const EstimatorOptions estimator = ProposedDataZone(options, options.pnp[p]);
-    const EstimateResult result = EstimatePositions(run.header, run.frames, estimator);
+  for (int p = 0; p < n_solvers && static_cast<size_t>(p) < run.proposed.size(); ++p) {
     ChartSeries truth_xy, truth_z, good_xy, good_z, noise_xy, noise_z, good_err, noise_err;
     // The truth is drawn last, thin and dark, so it stays visible where the estimates cover it.
     for (ChartSeries* s : {&truth_xy, &truth_z}) {
@@ -369,13 +336,11 @@ std::vector<uint8_t> TrajectoryPlot(const AblationRun& run, const std::vector<Tu
     }
     int posed = 0, noise = 0;
     std::vector<double> ex, ey, ez;
-    for (const FrameEstimate& frame : result.frames) {
-      if (frame.pose.status != FramePoseStatus::kOk) continue;
+    for (const TrajectoryPoint& frame : run.proposed[p].trajectory) {
       ++posed;
-      bool is_noise = false;
-      for (const FrameCodeEstimate& code : frame.codes) is_noise = is_noise || code.label == kDbscanNoise;
+      const bool is_noise = frame.dbscan_noise;
       noise += is_noise;
-      const Eigen::Vector3d& d = frame.pose.drone_position;
+      const Eigen::Vector3d& d = frame.drone_position;
       ex.push_back(d.x());
       ey.push_back(d.y());
       ez.push_back(d.z());
@@ -408,9 +373,8 @@ std::vector<uint8_t> TrajectoryPlot(const AblationRun& run, const std::vector<Tu
     const std::string solver = SolverName(options.pnp[p]);
     ChartPanel top;
     top.title = solver + ": top view";
-    top.note = std::to_string(posed) + " of " + std::to_string(run.frames.size()) + " frames posed, " +
-               std::to_string(noise) + " noise" +
-               (off_scale ? ", " + std::to_string(off_scale) + " off scale (hollow, on the edge)" : "");
+    top.note = std::to_string(posed) + " of " + std::to_string(run.frames) + " frames posed, " + std::to_string(noise) +
+               " noise" + (off_scale ? ", " + std::to_string(off_scale) + " off scale (hollow, on the edge)" : "");
     top.x.label = "x (m)";
     top.y.label = "y (m)";
     top.x.min = rx.lo - margin;
@@ -440,24 +404,20 @@ std::vector<uint8_t> TrajectoryPlot(const AblationRun& run, const std::vector<Tu
   return RenderChartPng(chart);
 }
 
-std::vector<ReportPlot> AblationPlots(const std::vector<AblationRun>& runs,
-                                      const std::vector<std::vector<TumPose>>& truths,
-                                      const std::vector<AblationCell>& cells, const AblationOptions& options) {
+std::vector<ReportPlot> AblationPlots(const AblationReport& report) {
   std::vector<ReportPlot> plots;
-  plots.push_back({"errors.png", AblationErrorsPlot(cells)});
-  plots.push_back({"pairs_sin_vs_error.png", PairsSinVsErrorPlot(runs, options)});
+  plots.push_back({"errors.png", AblationErrorsPlot(report)});
+  plots.push_back({"pairs_sin_vs_error.png", PairsSinVsErrorPlot(report)});
   std::set<std::string> names;
-  for (size_t i = 0; i < runs.size(); ++i) {
-    static const std::vector<TumPose> kNone;
-    const std::vector<TumPose>& truth = i < truths.size() ? truths[i] : kNone;
+  for (size_t i = 0; i < report.runs.size(); ++i) {
     std::string name = "trajectory.png";
-    if (runs.size() > 1) {
-      std::string stem = "trajectory_" + RunName(runs[i].run_dir);
+    if (report.runs.size() > 1) {
+      std::string stem = "trajectory_" + RunName(report.runs[i].run_dir);
       if (names.count(stem)) stem += "_" + std::to_string(i);
       names.insert(stem);
       name = stem + ".png";
     }
-    plots.push_back({name, TrajectoryPlot(runs[i], truth, options)});
+    plots.push_back({name, TrajectoryPlot(report, i)});
   }
   return plots;
 }

@@ -4,11 +4,11 @@
 // docs/design/sweeps.md), drawn with plot_canvas.h. Every function is deterministic: the same inputs
 // give the same PNG bytes.
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "core/pose.h"
 #include "eval/ablation.h"
 #include "eval/sweep_results.h"
 
@@ -19,29 +19,28 @@ struct ReportPlot {
   std::vector<uint8_t> png;
 };
 
+// The plots of `eval ablation` draw an AblationReport and nothing else: they run no estimator,
+// so they show exactly the estimates the tables score.
+
 // errors.png: the per-code errors of the eight variants (four variants x quad / data zone),
 // box and points on a log axis, our mean and the paper's beside, one panel per PnP solver.
-std::vector<uint8_t> AblationErrorsPlot(const std::vector<AblationCell>& cells);
+std::vector<uint8_t> AblationErrorsPlot(const AblationReport& report);
 
 // pairs_sin_vs_error.png, the paper's Fig. 13 view: sin of the angle between the two rays of a
 // pair against the distance of the pair's midpoint from the code's true position, over the
-// pairs of the Proposed variant with data-zone keypoints (a deterministic subset of at most
-// `max_points` per panel), with the median per sin bin; one panel per solver.
-std::vector<uint8_t> PairsSinVsErrorPlot(const std::vector<AblationRun>& runs, const AblationOptions& options,
-                                         int max_points = 20000);
+// report's pair sample of the Proposed variant with data-zone keypoints, with the median and
+// 10th-90th percentiles (Quantile, core/statistics.h) per sin bin; one panel per solver.
+std::vector<uint8_t> PairsSinVsErrorPlot(const AblationReport& report);
 
-// trajectory.png: the drone positions PnP gives from the ground code (data zone, per solver)
-// against the ground truth (`truth`, groundtruth.txt; may be empty), the frames DBSCAN
-// labelled noise for at least one inventory code (Proposed) marked; top view x-y and altitude
-// against frame index, a row per solver.
-std::vector<uint8_t> TrajectoryPlot(const AblationRun& run, const std::vector<TumPose>& truth,
-                                    const AblationOptions& options);
+// trajectory.png for report.runs[run]: the drone positions PnP gave from the ground code
+// (Proposed, data zone, per solver) against the run's truth trajectory (may be empty), the
+// frames DBSCAN labelled noise for at least one inventory code marked; top view x-y, altitude
+// and position error against frame index, a row per solver.
+std::vector<uint8_t> TrajectoryPlot(const AblationReport& report, size_t run);
 
 // All plots of `eval ablation`: errors.png, pairs_sin_vs_error.png and trajectory.png, or one
-// trajectory_<run folder name>.png per run when there are several. `truths[i]` belongs to runs[i].
-std::vector<ReportPlot> AblationPlots(const std::vector<AblationRun>& runs,
-                                      const std::vector<std::vector<TumPose>>& truths,
-                                      const std::vector<AblationCell>& cells, const AblationOptions& options);
+// trajectory_<run folder name>.png per run when there are several.
+std::vector<ReportPlot> AblationPlots(const AblationReport& report);
 
 // `sweep merge`: plot_<parameter>.png per swept parameter (characters other than letters,
 // digits, '.', '-' and '_' become '_'): mean error with its 95% confidence interval and the

@@ -7,6 +7,8 @@
 
 #include <Eigen/Cholesky>
 
+#include "core/statistics.h"
+
 namespace yardstick {
 
 ErrorStats ComputeErrorStats(std::vector<double> errors) {
@@ -20,14 +22,8 @@ ErrorStats ComputeErrorStats(std::vector<double> errors) {
   double squares = 0.0;
   for (double e : errors) squares += (e - stats.mean) * (e - stats.mean);
   stats.sd = errors.size() > 1 ? std::sqrt(squares / (errors.size() - 1)) : 0.0;
-  const auto quantile = [&](double q) {
-    const double at = q * (errors.size() - 1);
-    const size_t lo = static_cast<size_t>(std::floor(at));
-    const size_t hi = std::min(lo + 1, errors.size() - 1);
-    return errors[lo] + (errors[hi] - errors[lo]) * (at - lo);
-  };
-  stats.median = quantile(0.5);
-  stats.p90 = quantile(0.9);
+  stats.median = Quantile(errors, 0.5);
+  stats.p90 = Quantile(errors, 0.9);
   stats.max = errors.back();
   return stats;
 }

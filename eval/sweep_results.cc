@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "core/error.h"
+#include "core/statistics.h"
 #include "eval/score.h"
 
 namespace yardstick {
@@ -111,13 +112,6 @@ MergedSweep MergeSweepRows(std::vector<Json> rows) {
     const ErrorStats stats = ComputeErrorStats(means);
     std::vector<double> sorted = means;
     std::sort(sorted.begin(), sorted.end());
-    const auto quantile = [&](double q) {
-      if (sorted.empty()) return 0.0;
-      const double at = q * (sorted.size() - 1);
-      const size_t lo = static_cast<size_t>(std::floor(at));
-      const size_t hi = std::min(lo + 1, sorted.size() - 1);
-      return sorted[lo] + (sorted[hi] - sorted[lo]) * (at - lo);
-    };
     const double half_ci = means.size() > 1 ? 1.96 * stats.sd / std::sqrt(static_cast<double>(means.size())) : 0.0;
     const auto& [method, keypoints, pnp] = std::get<1>(cell_key);
     Json cell = {{"cell", std::get<0>(cell_key)},
@@ -131,8 +125,8 @@ MergedSweep MergeSweepRows(std::vector<Json> rows) {
                  {"mean_of_mean_error_m", stats.mean},
                  {"sd_m", stats.sd},
                  {"median_m", stats.median},
-                 {"p5_m", quantile(0.05)},
-                 {"p95_m", quantile(0.95)},
+                 {"p5_m", Quantile(sorted, 0.05)},
+                 {"p95_m", Quantile(sorted, 0.95)},
                  {"ci95_m", {stats.mean - half_ci, stats.mean + half_ci}}};
     if (counts_coverage) {
       cell["with_covariance"] = with_covariance;

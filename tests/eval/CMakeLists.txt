@@ -4,6 +4,11 @@ yardstick_add_test(eval_test
 # The segmentation test runs `yardstick generate` and `yardstick eval segmentation`.
 add_dependencies(eval_test yardstick)
 
+# Golden hashes of the ablation plots' decoded pixels, from a hand-made report.
+yardstick_add_test(plot_golden_test
+  SOURCES plot_golden_test.cc
+  LIBS yardstick::eval yardstick::core opencv_core opencv_imgcodecs)
+
 # `sweep merge`'s keys, completeness checks and aggregates on hand-made rows.
 yardstick_add_test(sweep_results_test
   SOURCES sweep_results_test.cc
