@@ -117,7 +117,7 @@ AblationReport FixedReport() {
   return report;
 }
 
-TEST(PlotGolden, AblationPlotsPixelHashes) {
+TEST(PlotGoldenTest, AblationPlotsPixelHashes) {
   const std::vector<ReportPlot> plots = AblationPlots(FixedReport());
   ASSERT_EQ(plots.size(), 3u);
   const uint64_t golden[] = {0xc59a5e6146392170ull, 0x34ba2d09563716a8ull, 0x1e4aa746344d4e2aull};

@@ -168,7 +168,7 @@ TEST(ReportPlotsTest, AblationPlotsAreNamedPngsWithData) {
 // The plots' data are the Proposed (data zone) cell's own estimates: the same trajectory, DBSCAN
 // labels and Fig. 13 pairs a separate estimator call gives, and the same located count the
 // table prints.
-TEST(AblationReport, KeepsTheProposedCellsEstimatesForThePlots) {
+TEST(AblationReportTest, KeepsTheProposedCellsEstimatesForThePlots) {
   const testing::SyntheticScene scene = Scene(40, 0.5);
   std::vector<AblationRun> runs = {MakeRun(scene, "a"), MakeRun(Scene(20, 0.4), "b")};
   runs[1].truth_trajectory = Trajectory(Scene(20, 0.4));
