@@ -5,6 +5,8 @@ add_library(yardstick_eval
   ablation_tables.cc
   pair_errors.cc
   plot_canvas.cc
+  plot_drawing.cc
+  plot_scale.cc
   regression_check.cc
   report_plots.cc
   run_truth.cc

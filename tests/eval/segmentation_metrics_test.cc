@@ -32,13 +32,13 @@ cv::Mat Box(int x, int y, int w, int h, int size = 20) {
   return mask;
 }
 
-TEST(CompareMasks, BothEmptyIsOne) {
+TEST(SegmentationMetricsTest, CompareMasksBothEmptyIsOne) {
   const MaskOverlap o = CompareMasks(cv::Mat::zeros(10, 10, CV_8UC1), cv::Mat::zeros(10, 10, CV_8UC1));
   EXPECT_EQ(o.union_pixels, 0);
   EXPECT_DOUBLE_EQ(o.iou, 1.0);
 }
 
-TEST(CompareMasks, IdenticalDisjointAndPartial) {
+TEST(SegmentationMetricsTest, CompareMasksIdenticalDisjointAndPartial) {
   EXPECT_DOUBLE_EQ(CompareMasks(Box(2, 2, 5, 5), Box(2, 2, 5, 5)).iou, 1.0);
   EXPECT_DOUBLE_EQ(CompareMasks(Box(0, 0, 4, 4), Box(10, 10, 4, 4)).iou, 0.0);
   // 4x4 vs the same shifted by 2 columns: intersection 8, union 24.
@@ -52,7 +52,7 @@ TEST(CompareMasks, IdenticalDisjointAndPartial) {
   EXPECT_DOUBLE_EQ(CompareMasks(cv::Mat::zeros(20, 20, CV_8UC1), Box(0, 0, 4, 4)).iou, 0.0);
 }
 
-TEST(CompareMasks, SixteenBitInstanceIdsAreForegroundAboveZero) {
+TEST(SegmentationMetricsTest, CompareMasksSixteenBitInstanceIdsAreForegroundAboveZero) {
   cv::Mat truth = cv::Mat::zeros(20, 20, CV_16UC1);
   truth(cv::Rect(0, 0, 4, 4)).setTo(1);
   truth(cv::Rect(10, 10, 4, 4)).setTo(300);  // 300 & 0xff would be 44: no truncation to 8 bits
@@ -62,12 +62,12 @@ TEST(CompareMasks, SixteenBitInstanceIdsAreForegroundAboveZero) {
   EXPECT_DOUBLE_EQ(CompareMasks(predicted, truth).iou, 1.0);
 }
 
-TEST(CompareMasks, MismatchThrows) {
+TEST(SegmentationMetricsTest, CompareMasksMismatchThrows) {
   EXPECT_THROW(CompareMasks(cv::Mat::zeros(10, 10, CV_8UC1), cv::Mat::zeros(10, 11, CV_8UC1)), std::invalid_argument);
   EXPECT_THROW(CompareMasks(cv::Mat::zeros(10, 10, CV_8UC3), cv::Mat::zeros(10, 10, CV_8UC1)), std::invalid_argument);
 }
 
-TEST(CountDecoded, MultisetMatch) {
+TEST(SegmentationMetricsTest, CountDecodedMultisetMatch) {
   EXPECT_EQ(CountDecoded({"A", "B", "C"}, {"B", "X", "A"}), 2);
   EXPECT_EQ(CountDecoded({"A", "A"}, {"A"}), 1);  // one decoding finds one code
   EXPECT_EQ(CountDecoded({"A"}, {"A", "A"}), 1);
@@ -75,7 +75,7 @@ TEST(CountDecoded, MultisetMatch) {
   EXPECT_EQ(CountDecoded({"A"}, {}), 0);
 }
 
-TEST(Summarise, MeanPooledAndRates) {
+TEST(SegmentationMetricsTest, SummariseMeanPooledAndRates) {
   ImageSegmentation a, b;
   a.overlap.iou = 1.0;  // both empty
   a.codes = 0;
@@ -98,7 +98,7 @@ TEST(Summarise, MeanPooledAndRates) {
   EXPECT_DOUBLE_EQ(empty.decoding_rate, 0.0);
 }
 
-TEST(SegmentationReport, Table1LayoutWithPaperRow) {
+TEST(SegmentationMetricsTest, ReportTable1LayoutWithPaperRow) {
   ImageSegmentation b;
   b.overlap = CompareMasks(Box(0, 0, 4, 4), Box(0, 0, 4, 4));
   b.codes = 2;
@@ -132,7 +132,7 @@ class TempDir : public ::testing::Test {
 
 // A run folder by hand: one 400x400 frame with a real code at 8 px/module (232 px symbol) and
 // a second marker listed in view but too small to count in the decoding rate.
-class RunFolderSegmentation : public TempDir {
+class RunFolderSegmentationTest : public TempDir {
  protected:
   void SetUp() override {
     TempDir::SetUp();
@@ -164,7 +164,7 @@ class RunFolderSegmentation : public TempDir {
   fs::path run_;
 };
 
-TEST_F(RunFolderSegmentation, OracleGivesIouOneAndDecodesTheReadableCode) {
+TEST_F(RunFolderSegmentationTest, OracleGivesIouOneAndDecodesTheReadableCode) {
   SegmentationEvalOptions options;
   options.quiet = true;
   options.jobs = 1;
@@ -186,7 +186,7 @@ TEST_F(RunFolderSegmentation, OracleGivesIouOneAndDecodesTheReadableCode) {
   EXPECT_LE(s.decoding_rate, 1.0);
 }
 
-TEST_F(RunFolderSegmentation, MalformedInputIsInputError) {
+TEST_F(RunFolderSegmentationTest, MalformedInputIsInputError) {
   SegmentationEvalOptions options;
   options.quiet = true;
   const auto oracle = MakeSegmenter("oracle", run_);
@@ -200,9 +200,9 @@ TEST_F(RunFolderSegmentation, MalformedInputIsInputError) {
 }
 
 // `yardstick generate` then `yardstick eval segmentation` as a user runs them.
-class GeneratedDataset : public TempDir {};
+class GeneratedDatasetSegmentationTest : public TempDir {};
 
-TEST_F(GeneratedDataset, EndToEnd) {
+TEST_F(GeneratedDatasetSegmentationTest, EndToEnd) {
   const fs::path ds = root_ / "ds";
   ASSERT_EQ(RunYardstick("generate --quiet --count 12 --seed 5 --jobs 2 --out " + ds.string()), 0);
   const fs::path test = ds / "test";

@@ -65,7 +65,7 @@ std::string MergeError(const std::vector<Json>& rows) {
   return "";
 }
 
-TEST(SweepResults, TwoMethodsWithTheSameKeypointsAndSolverMerge) {
+TEST(SweepResultsTest, TwoMethodsWithTheSameKeypointsAndSolverMerge) {
   const MergedSweep merged = MergeSweepRows(TwoMethods());
   ASSERT_EQ(merged.rows.size(), 2u * kTrials);
   // Sorted by (trial, method, keypoints, pnp).
@@ -100,7 +100,7 @@ TEST(SweepResults, TwoMethodsWithTheSameKeypointsAndSolverMerge) {
   EXPECT_EQ(a, b);
 }
 
-TEST(SweepResults, CoverageIsSummedOverTheCellsTrials) {
+TEST(SweepResultsTest, CoverageIsSummedOverTheCellsTrials) {
   const Json summary = MergeSweepRows(TwoMethods()).summary;
   // best, cell 0: trials 0 and 1 have 4 + 5 codes with a covariance, 3 + 4 inside.
   const Json& best0 = Cell(summary, 0, "best");
@@ -133,7 +133,7 @@ TEST(SweepResults, CoverageIsSummedOverTheCellsTrials) {
   EXPECT_TRUE(Cell(mixed_summary, 1, "best").contains("coverage_95"));
 }
 
-TEST(SweepResults, AMissingTrialOfOneMethodIsReported) {
+TEST(SweepResultsTest, AMissingTrialOfOneMethodIsReported) {
   std::vector<Json> rows = TwoMethods();
   rows.erase(std::remove_if(rows.begin(), rows.end(),
                             [](const Json& r) { return r.at("trial") == 2 && r.at("method") == "best"; }),
@@ -143,7 +143,7 @@ TEST(SweepResults, AMissingTrialOfOneMethodIsReported) {
   EXPECT_NE(error.find("method best"), std::string::npos) << error;
 }
 
-TEST(SweepResults, ARepeatedTrialIsReported) {
+TEST(SweepResultsTest, ARepeatedTrialIsReported) {
   std::vector<Json> rows = TwoMethods();
   rows.push_back(Row(1, "paper", 0.02, 5));
   const std::string error = MergeError(rows);
@@ -156,7 +156,7 @@ TEST(SweepResults, ARepeatedTrialIsReported) {
   EXPECT_NE(MergeError(rows).find("more than once"), std::string::npos);
 }
 
-TEST(SweepResults, RowsWithoutMethodMergeAsThePapers) {
+TEST(SweepResultsTest, RowsWithoutMethodMergeAsThePapers) {
   std::vector<Json> rows;
   for (int t = 0; t < kTrials; ++t) rows.push_back(Row(t, "", 0.01 * (t + 1), 5));
   const MergedSweep merged = MergeSweepRows(rows);
@@ -173,7 +173,7 @@ TEST(SweepResults, RowsWithoutMethodMergeAsThePapers) {
   EXPECT_EQ(MergeSweepRows(rows).summary.at("cells").size(), 4u);
 }
 
-TEST(SweepResults, BadRowsAreBadInput) {
+TEST(SweepResultsTest, BadRowsAreBadInput) {
   EXPECT_NE(MergeError({}).find("no result rows"), std::string::npos);
   std::vector<Json> rows = TwoMethods();
   rows[3].erase("pnp");
