@@ -1,5 +1,5 @@
 yardstick_add_test(eval_test
-  SOURCES regression_check_test.cc score_test.cc segmentation_metrics_test.cc plot_canvas_test.cc plot_scale_test.cc report_plots_test.cc
+  SOURCES regression_check_test.cc score_test.cc segmentation_metrics_test.cc pair_errors_test.cc plot_canvas_test.cc plot_scale_test.cc report_plots_test.cc
   LIBS yardstick::testing yardstick::eval yardstick::core yardstick::detector opencv_imgproc opencv_imgcodecs)
 # The segmentation test runs `yardstick generate` and `yardstick eval segmentation`.
 add_dependencies(eval_test yardstick)
