@@ -1,7 +1,9 @@
 add_library(yardstick_core
   atomic_write.cc
   camera.cc
+  geometry.cc
   image_io.cc
+  image_list.cc
   json_io.cc
   marker_geometry.cc
   payload.cc
@@ -13,6 +15,7 @@ add_library(yardstick_core
   qr_symbol.cc
   rng.cc
   statistics.cc
+  yaml_reader.cc
 )
 add_library(yardstick::core ALIAS yardstick_core)
 target_include_directories(yardstick_core PUBLIC
@@ -20,5 +23,5 @@ target_include_directories(yardstick_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>)
 target_compile_definitions(yardstick_core PRIVATE ZX_USE_UTF8)
 target_link_libraries(yardstick_core
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json opencv_core
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json opencv_core yaml-cpp
   PRIVATE opencv_imgproc opencv_imgcodecs opencv_calib3d PkgConfig::QRENCODE PkgConfig::LIBDEFLATE ZXing::ZXing OpenImageIO::OpenImageIO)

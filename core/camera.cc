@@ -6,6 +6,7 @@
 #include <opencv2/core.hpp>
 
 #include "core/atomic_write.h"
+#include "core/distortion.h"
 #include "core/error.h"
 
 namespace yardstick {
@@ -18,12 +19,9 @@ bool CameraModel::HasDistortion() const {
 }
 
 Eigen::Vector2d CameraModel::Distort(const Eigen::Vector2d& n) const {
-  const auto& [k1, k2, p1, p2, k3] = distortion;
-  const double x = n.x(), y = n.y();
-  const double r2 = x * x + y * y;
-  const double radial = 1.0 + r2 * (k1 + r2 * (k2 + r2 * k3));
-  return {x * radial + 2.0 * p1 * x * y + p2 * (r2 + 2.0 * x * x),
-          y * radial + p1 * (r2 + 2.0 * y * y) + 2.0 * p2 * x * y};
+  Eigen::Vector2d d;
+  DistortNormalised(distortion, n.x(), n.y(), &d.x(), &d.y());
+  return d;
 }
 
 Eigen::Vector2d CameraModel::Undistort(const Eigen::Vector2d& d) const {

@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
+#include "core/geometry.h"
 #include "core/marker_geometry.h"
 #include "core/qr_decode.h"
 #include "core/qr_rectify.h"
@@ -24,11 +25,6 @@ constexpr int kRefinePpm = 8;
 
 cv::Matx33d SheetToImage(const std::array<cv::Point2f, 4>& sheet, const std::array<cv::Point2f, 4>& image) {
   return cv::getPerspectiveTransform(sheet.data(), image.data());
-}
-
-cv::Point2d Apply(const cv::Matx33d& h, const cv::Point2d& p) {
-  const cv::Vec3d q = h * cv::Vec3d(p.x, p.y, 1.0);
-  return {q[0] / q[2], q[1] / q[2]};
 }
 
 // Templates in sheet units at kRefinePpm: a finder with its light separator (9 x 9 modules,
@@ -100,8 +96,8 @@ cv::Point2d RefinePoint(const cv::Mat& gray, const cv::Matx33d& image_from_sheet
   const cv::Point2d peak = SubPixelPeak(response);
   // Template top-left at `peak`; its centre is (cols - 1) / 2 further.
   const cv::Point2d centre_patch = peak + cv::Point2d((templ.cols - 1) / 2.0, (templ.rows - 1) / 2.0);
-  const cv::Point2d refined_sheet = Apply(sheet_from_patch, centre_patch);
-  return Apply(image_from_sheet, refined_sheet);
+  const cv::Point2d refined_sheet = ApplyHomography(sheet_from_patch, centre_patch);
+  return ApplyHomography(image_from_sheet, refined_sheet);
 }
 
 // The payload re-encoded, or null when it does not encode at version 3-H (not one of ours:
@@ -181,7 +177,7 @@ std::optional<CodeDetection> ReadCode(const cv::Mat& gray, const ImageQuad& quad
     }
     image_from_sheet = SheetToImage(zone_sheet_f, zone_image_f);
   }
-  const cv::Point2d centre = Apply(image_from_sheet, cv::Point2d(kQrModules / 2.0, kQrModules / 2.0));
+  const cv::Point2d centre = ApplyHomography(image_from_sheet, cv::Point2d(kQrModules / 2.0, kQrModules / 2.0));
   detection.centre = Eigen::Vector2d(centre.x, centre.y);
   if (options.locate_pattern_points) {
     Eigen::Matrix3d h;

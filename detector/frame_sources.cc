@@ -8,23 +8,13 @@
 
 #include "core/error.h"
 #include "core/image_io.h"
+#include "core/image_list.h"
 #include "core/json_io.h"
 
 namespace fs = std::filesystem;
 
 namespace yardstick {
 namespace {
-
-std::vector<fs::path> SortedImages(const fs::path& folder) {
-  std::vector<fs::path> paths;
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(folder, ec)) {
-    if (entry.is_regular_file() && IsImageFileName(entry.path())) paths.push_back(entry.path());
-  }
-  if (ec) throw InputError("cannot list '" + folder.string() + "': " + ec.message());
-  std::sort(paths.begin(), paths.end());
-  return paths;
-}
 
 class ImageListSource final : public FrameSource {
  public:
@@ -106,7 +96,7 @@ std::unique_ptr<FrameSource> OpenRunFolderFrames(const fs::path& run_dir) {
   if (!fs::is_directory(run_dir, ec)) throw InputError("--run '" + run_dir.string() + "' is not a folder");
   const CameraModel camera = ReadCameraYaml(run_dir / "camera.yaml");
   const std::vector<fs::path> frames =
-      fs::is_directory(run_dir / "frames", ec) ? SortedImages(run_dir / "frames") : std::vector<fs::path>();
+      fs::is_directory(run_dir / "frames", ec) ? ListImageFiles(run_dir / "frames") : std::vector<fs::path>();
   if (frames.empty()) throw InputError("--run '" + run_dir.string() + "': frames/ holds no image");
   double fps = 30.0;
   if (fs::is_regular_file(run_dir / "manifest.json", ec)) {
@@ -124,7 +114,7 @@ std::unique_ptr<FrameSource> OpenImageFolderFrames(const fs::path& folder, const
   std::error_code ec;
   if (!fs::is_directory(folder, ec)) throw InputError("--images '" + folder.string() + "' is not a folder");
   const CameraModel camera = ReadCameraYaml(camera_yaml);
-  std::vector<fs::path> frames = SortedImages(folder);
+  std::vector<fs::path> frames = ListImageFiles(folder);
   if (frames.empty()) throw InputError("--images '" + folder.string() + "' holds no image");
   return std::make_unique<ImageListSource>(std::move(frames), camera, fps, "images:" + folder.string());
 }

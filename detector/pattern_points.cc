@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
+#include "core/geometry.h"
 #include "core/qr_symbol.h"
 
 namespace yardstick {
@@ -70,10 +71,6 @@ std::vector<PatternPointSite> MakeSites() {
   std::vector<PatternPointSite> sites;
   for (const auto& [p, kind] : sheet) sites.push_back({p - Eigen::Vector2d(0.5, 0.5), kind});
   return sites;
-}
-
-Eigen::Vector2d Apply(const Eigen::Matrix3d& h, const Eigen::Vector2d& p) {
-  return (h * p.homogeneous()).hnormalized();
 }
 
 // dst(x, y) = gray at image_from_dst (x, y), bilinear, the border replicated. cv::warpPerspective
@@ -142,7 +139,7 @@ class SymbolPatch {
     std::array<std::array<bool, kGrid + 1>, kGrid + 1> corner_inside;
     for (int j = 0; j <= kGrid; ++j) {
       for (int i = 0; i <= kGrid; ++i) {
-        const Eigen::Vector2d p = Apply(image_from_sheet, Eigen::Vector2d(i - kMargin, j - kMargin));
+        const Eigen::Vector2d p = ApplyHomography(image_from_sheet, Eigen::Vector2d(i - kMargin, j - kMargin));
         corner_inside[j][i] =
             p.allFinite() && p.x() >= 1.0 && p.y() >= 1.0 && p.x() <= gray.cols - 2.0 && p.y() <= gray.rows - 2.0;
       }
@@ -547,7 +544,7 @@ std::vector<PatternPoint> LocatePatternPoints(const cv::Mat& gray, const Eigen::
     const double v = horizontal->At(u);
     const Eigen::Vector2d predicted = site.module + Eigen::Vector2d(0.5, 0.5);
     if ((Eigen::Vector2d(u, v) - predicted).norm() > options.max_shift_modules) continue;
-    const Eigen::Vector2d pixel = Apply(image_from_sheet, Eigen::Vector2d(u, v));
+    const Eigen::Vector2d pixel = ApplyHomography(image_from_sheet, Eigen::Vector2d(u, v));
     if (!pixel.allFinite() || pixel.x() < 0.0 || pixel.y() < 0.0 || pixel.x() > gray.cols - 1.0 ||
         pixel.y() > gray.rows - 1.0) {
       continue;

@@ -2,6 +2,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "core/geometry.h"
+
 namespace yardstick {
 
 QuadFitResult FitQuads(const cv::Mat& mask, double min_area_px, double epsilon_fraction) {
@@ -34,9 +36,7 @@ QuadFitResult FitQuads(const cv::Mat& mask, double min_area_px, double epsilon_f
     ImageQuad quad;
     for (int i = 0; i < 4; ++i) quad[i] = cv::Point2d(approx[i]);
     // Clockwise on screen (y down) means a positive shoelace sum.
-    double twice_area = 0.0;
-    for (int i = 0; i < 4; ++i) twice_area += quad[i].x * quad[(i + 1) % 4].y - quad[(i + 1) % 4].x * quad[i].y;
-    if (twice_area < 0) std::swap(quad[1], quad[3]);
+    if (SignedPolygonArea(quad) < 0) std::swap(quad[1], quad[3]);
     result.quads.push_back(quad);
   }
   return result;

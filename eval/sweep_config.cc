@@ -4,37 +4,16 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <set>
 #include <sstream>
 
 #include "core/error.h"
 #include "core/rng.h"
+#include "core/yaml_reader.h"
 
 namespace fs = std::filesystem;
 
 namespace yardstick {
 namespace {
-
-std::string Where(const fs::path& path, const YAML::Node& node) {
-  const YAML::Mark mark = node.Mark();
-  return path.string() + ":" + std::to_string(mark.line + 1);
-}
-
-std::vector<std::string> Strings(const YAML::Node& node, const fs::path& path, const std::string& field) {
-  std::vector<std::string> values;
-  if (node.IsScalar()) {
-    values.push_back(node.as<std::string>());
-  } else if (node.IsSequence()) {
-    for (const auto& item : node) {
-      if (!item.IsScalar()) throw InputError(Where(path, item) + ": " + field + " must list plain values");
-      values.push_back(item.as<std::string>());
-    }
-  } else {
-    throw InputError(Where(path, node) + ": " + field + " must be a value or a list");
-  }
-  if (values.empty()) throw InputError(Where(path, node) + ": " + field + " is empty");
-  return values;
-}
 
 // Sets `dotted` (a.b.c) in `root` to the scalar `value`, creating maps on the way.
 void SetPath(YAML::Node root, const std::string& dotted, const std::string& value) {
@@ -61,88 +40,80 @@ int SweepConfig::cells() const {
 SweepConfig LoadSweepConfig(const fs::path& path) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw InputError("--config '" + path.string() + "' does not exist");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path.string());
-  } catch (const YAML::Exception& e) {
-    throw InputError(path.string() + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
-  }
-  if (!root.IsMap()) throw InputError(path.string() + ": a sweep file is a map of fields");
-  static const std::set<std::string> kKnown = {"name", "seed",     "scene", "trials_per_cell", "scene_overrides",
-                                               "grid", "estimator"};
-  for (const auto& entry : root) {
-    const std::string key = entry.first.as<std::string>();
-    if (!kKnown.count(key)) throw InputError(Where(path, entry.first) + ": unknown field '" + key + "'");
-  }
+  const YAML::Node root = LoadYamlFile(path);
+  YamlMapReader top(path, root, "", "sweep");
   SweepConfig config;
   config.source = path;
-  try {
-    config.name = root["name"] ? root["name"].as<std::string>() : path.stem().string();
-    config.seed = root["seed"] ? root["seed"].as<uint64_t>() : 0;
-    if (!root["scene"]) throw InputError(path.string() + ": field 'scene' is missing");
-    config.scene = root["scene"].as<std::string>();
-    if (config.scene.is_relative() && !fs::exists(config.scene))
-      config.scene = path.parent_path() / ".." / config.scene;
-    if (!fs::is_regular_file(config.scene, ec)) {
-      throw InputError(Where(path, root["scene"]) + ": scene = '" + root["scene"].as<std::string>() +
-                       "' does not exist");
+  config.name = top.String("name", path.stem().string());
+  config.seed = top.U64("seed", 0);
+  const std::string scene = top.RequiredString("scene");
+  config.scene = scene;
+  if (config.scene.is_relative() && !fs::exists(config.scene)) config.scene = path.parent_path() / ".." / config.scene;
+  if (!fs::is_regular_file(config.scene, ec))
+    top.Fail(top.Get("scene"), "scene", "'" + scene + "'",
+             "does not exist (looked in the working directory and in '" + (path.parent_path() / "..").string() + "')");
+  config.trials_per_cell = top.Int("trials_per_cell", 1);
+  if (config.trials_per_cell < 1) {
+    top.Fail(top.Get("trials_per_cell"), "trials_per_cell", std::to_string(config.trials_per_cell),
+             "must be at least 1");
+  }
+  if (top.Has("scene_overrides")) {
+    YamlMapReader overrides = top.Map("scene_overrides");
+    for (const auto& [key, value] : overrides.Entries()) {
+      if (!value.IsScalar())
+        overrides.Fail(value, overrides.Field(key), YamlValueText(value), "expected one plain value");
+      config.scene_overrides.emplace_back(key, value.Scalar());
     }
-    config.trials_per_cell = root["trials_per_cell"] ? root["trials_per_cell"].as<int>() : 1;
-    if (config.trials_per_cell < 1) {
-      throw InputError(Where(path, root["trials_per_cell"]) +
-                       ": trials_per_cell = " + std::to_string(config.trials_per_cell) + " must be at least 1");
-    }
-    if (const YAML::Node overrides = root["scene_overrides"]) {
-      for (const auto& entry : overrides) {
-        config.scene_overrides.emplace_back(entry.first.as<std::string>(),
-                                            Strings(entry.second, path, "scene_overrides")[0]);
-      }
-    }
-    const YAML::Node grid = root["grid"];
-    if (!grid || !grid.IsMap() || grid.size() == 0) {
-      throw InputError(path.string() + ": field 'grid' must map at least one scene parameter to its values");
-    }
-    for (const auto& entry : grid) {
-      SweepAxis axis;
-      axis.path = entry.first.as<std::string>();
-      axis.values = Strings(entry.second, path, "grid." + axis.path);
-      config.grid.push_back(axis);
-    }
-    if (const YAML::Node estimator = root["estimator"]) {
-      for (const auto& entry : estimator) {
-        const std::string key = entry.first.as<std::string>();
-        if (key == "segmenter") {
-          config.segmenter = entry.second.as<std::string>();
-        } else if (key == "keypoints") {
-          config.keypoints.clear();
-          for (const std::string& v : Strings(entry.second, path, "estimator.keypoints"))
-            config.keypoints.push_back(ParseKeypointSet(v));
-        } else if (key == "pnp") {
-          config.pnp.clear();
-          for (const std::string& v : Strings(entry.second, path, "estimator.pnp"))
-            config.pnp.push_back(ParsePnpMethod(v));
-        } else if (key == "methods") {
-          config.methods.clear();
-          for (const std::string& v : Strings(entry.second, path, "estimator.methods")) {
-            if (v != "paper" && v != "best") {
-              throw InputError(Where(path, entry.first) + ": estimator.methods value '" + v +
-                               "' is not one of paper, best");
-            }
-            if (std::find(config.methods.begin(), config.methods.end(), v) == config.methods.end())
-              config.methods.push_back(v);
-          }
-        } else {
-          throw InputError(Where(path, entry.first) + ": unknown field 'estimator." + key + "'");
+  }
+  YamlMapReader grid = top.Map("grid");
+  if (grid.node().size() == 0)
+    grid.Fail(grid.node(), "grid", "{}", "must map at least one scene parameter to its values");
+  for (const auto& [key, value] : grid.Entries()) {
+    SweepAxis axis;
+    axis.path = key;
+    axis.values = grid.Scalars(key);
+    config.grid.push_back(axis);
+  }
+  if (top.Has("estimator")) {
+    YamlMapReader estimator = top.Map("estimator");
+    config.segmenter = estimator.String("segmenter", config.segmenter);
+    // Each value is checked where it stands, so the message points at it.
+    const auto each = [&](const std::string& key, const auto& take) {
+      const std::vector<std::string> values = estimator.Scalars(key);
+      const YAML::Node node = estimator.Get(key);
+      for (size_t i = 0; i < values.size(); ++i) {
+        const YAML::Node at = node.IsSequence() ? node[i] : node;
+        const std::string field = node.IsSequence() ? IndexedField(estimator.Field(key), i) : estimator.Field(key);
+        try {
+          take(values[i]);
+        } catch (const InputError& e) {
+          // The parsers speak of their CLI flag ("--pnp: 'x' is not one of ..."); keep the list.
+          std::string why = e.what();
+          const size_t list = why.find("is not one of");
+          if (list != std::string::npos) why = why.substr(list + 3);
+          estimator.Fail(at, field, "'" + values[i] + "'", why);
         }
       }
+    };
+    if (estimator.Has("keypoints")) {
+      config.keypoints.clear();
+      each("keypoints", [&](const std::string& v) { config.keypoints.push_back(ParseKeypointSet(v)); });
     }
-  } catch (const YAML::Exception& e) {
-    throw InputError(path.string() + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  } catch (const InputError& e) {
-    const std::string text = e.what();
-    if (text.find(path.string()) == std::string::npos) throw InputError(path.string() + ": " + text);
-    throw;
+    if (estimator.Has("pnp")) {
+      config.pnp.clear();
+      each("pnp", [&](const std::string& v) { config.pnp.push_back(ParsePnpMethod(v)); });
+    }
+    if (estimator.Has("methods")) {
+      config.methods.clear();
+      each("methods", [&](const std::string& v) {
+        if (v != "paper" && v != "best") throw InputError("expected paper or best");
+        if (std::find(config.methods.begin(), config.methods.end(), v) == config.methods.end())
+          config.methods.push_back(v);
+      });
+    }
+    estimator.Finish();
   }
+  top.Finish();
   return config;
 }
 
@@ -166,7 +137,7 @@ TrialSpec MakeTrial(const SweepConfig& config, int index) {
 }
 
 std::string TrialSceneYaml(const SweepConfig& config, const TrialSpec& trial) {
-  YAML::Node scene = YAML::LoadFile(config.scene.string());
+  YAML::Node scene = LoadYamlFile(config.scene);
   for (const auto& [key, value] : config.scene_overrides) SetPath(scene, key, value);
   for (const auto& [key, value] : trial.assignment) SetPath(scene, key, value);
   YAML::Emitter out;

@@ -10,24 +10,13 @@
 
 #include "core/error.h"
 #include "core/image_io.h"
+#include "core/image_list.h"
 #include "core/rng.h"
 
 namespace fs = std::filesystem;
 
 namespace yardstick {
 namespace {
-
-std::vector<fs::path> ListImages(const fs::path& folder) {
-  std::vector<fs::path> paths;
-  std::error_code ec;
-  for (fs::recursive_directory_iterator it(folder, fs::directory_options::skip_permission_denied, ec), end;
-       !ec && it != end; it.increment(ec)) {
-    if (it->is_regular_file(ec) && IsImageFileName(it->path())) paths.push_back(it->path());
-  }
-  if (ec) throw InputError("cannot list backgrounds folder '" + folder.string() + "': " + ec.message());
-  std::sort(paths.begin(), paths.end());  // directory order is not deterministic
-  return paths;
-}
 
 void CheckHeader(const fs::path& path) {
   auto input = OIIO::ImageInput::open(path.string());
@@ -44,7 +33,7 @@ std::vector<fs::path> BuiltInPhotoPaths() {
   for (const fs::path& root : {fs::path("/usr/share/wallpapers"), fs::path("/usr/share/backgrounds/mate")}) {
     std::error_code ec;
     if (!fs::is_directory(root, ec)) continue;
-    for (const fs::path& path : ListImages(root)) {
+    for (const fs::path& path : ListImageFiles(root, ImageListing::kRecursive)) {
       const std::string stem = path.stem().string();
       if (stem.find("screenshot") != std::string::npos) continue;
       auto input = OIIO::ImageInput::open(path.string());
@@ -90,7 +79,7 @@ std::shared_ptr<BackgroundLibrary> BackgroundLibrary::FromFolder(const fs::path&
   std::error_code ec;
   if (!fs::exists(folder, ec)) throw InputError("--backgrounds '" + folder.string() + "' does not exist");
   if (!fs::is_directory(folder, ec)) throw InputError("--backgrounds '" + folder.string() + "' is not a folder");
-  std::vector<fs::path> paths = ListImages(folder);
+  std::vector<fs::path> paths = ListImageFiles(folder, ImageListing::kRecursive);
   if (paths.empty()) {
     throw InputError("--backgrounds '" + folder.string() + "' holds no image (.png, .jpg, .tif, .webp, .bmp, .exr)");
   }

@@ -45,26 +45,11 @@ bool AnglesReasonable(const Quad& quad) {
 
 }  // namespace
 
-cv::Point2d ApplyHomography(const cv::Matx33d& h, const cv::Point2d& p) {
-  const cv::Vec3d q = h * cv::Vec3d(p.x, p.y, 1.0);
-  return {q[0] / q[2], q[1] / q[2]};
-}
-
 bool IsConvexClockwise(const Quad& quad) {
   for (int i = 0; i < 4; ++i) {
     if (Cross(quad[i], quad[(i + 1) % 4], quad[(i + 2) % 4]) <= 0.0) return false;
   }
   return true;
-}
-
-double PolygonArea(const Quad& quad) {
-  double twice = 0.0;
-  for (int i = 0; i < 4; ++i) {
-    const auto& a = quad[i];
-    const auto& b = quad[(i + 1) % 4];
-    twice += a.x * b.y - b.x * a.y;
-  }
-  return std::abs(twice) / 2.0;
 }
 
 bool QuadsOverlap(const Quad& a, const Quad& b) {

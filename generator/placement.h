@@ -5,6 +5,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "core/geometry.h"  // ApplyHomography, PolygonArea of a Quad
+
 namespace yardstick {
 
 class Rng;
@@ -21,16 +23,12 @@ struct CodePlacement {
   double side_px = 0.0;  // nominal side before perspective
 };
 
-cv::Point2d ApplyHomography(const cv::Matx33d& h, const cv::Point2d& p);
-
 // Convex with all turns the same way, and clockwise in image coordinates (y down), i.e. the
 // symbol is seen from its printed side, never mirrored.
 bool IsConvexClockwise(const Quad& quad);
 
 // Strictly positive intersection area between two convex quads.
 bool QuadsOverlap(const Quad& a, const Quad& b);
-
-double PolygonArea(const Quad& quad);
 
 // Draws one code placement (side, rotation over 0-360 degrees, squeeze, corner jitter) whose
 // quiet zone lies inside the image; the caller checks overlaps.

@@ -7,6 +7,11 @@ add_library(yardstick_renderer
   run_folder_writer.cc
   scene_layout.cc
   scene_yaml.cc
+  scene_yaml_markers.cc
+  scene_yaml_objects.cc
+  scene_yaml_settings.cc
+  scene_yaml_trajectory.cc
+  scene_yaml_writer.cc
   trajectory.cc
 )
 add_library(yardstick::renderer ALIAS yardstick_renderer)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/geometry.h"
 #include "core/marker_geometry.h"
 
 namespace yardstick {
@@ -25,16 +26,6 @@ std::array<Eigen::Vector3d, 4> MarkerQuadInWorld(const MarkerSpec& marker) {
 
 std::array<Eigen::Vector3d, 4> MarkerDataZoneInWorld(const MarkerSpec& marker) {
   return ToWorld(marker.T_world_marker, DataZoneInMarker(marker.side_m));
-}
-
-double PolygonArea(const std::array<Eigen::Vector2d, 4>& p) {
-  double twice = 0.0;
-  for (size_t i = 0; i < 4; ++i) {
-    const Eigen::Vector2d& a = p[i];
-    const Eigen::Vector2d& b = p[(i + 1) % 4];
-    twice += a.x() * b.y() - b.x() * a.y();
-  }
-  return std::abs(twice) / 2.0;
 }
 
 MarkerView ProjectMarker(const MarkerSpec& marker, const Pose& T_world_camera, const CameraModel& camera) {

@@ -39,7 +39,4 @@ MarkerView ProjectMarker(const MarkerSpec& marker, const Pose& T_world_camera, c
 // True when the marker could show up in the image: in front, facing, overlapping the image.
 inline bool MayBeVisible(const MarkerView& view) { return view.in_front && view.facing && view.touches_image; }
 
-// Area of a simple polygon by the shoelace formula (absolute value).
-double PolygonArea(const std::array<Eigen::Vector2d, 4>& polygon);
-
 }  // namespace yardstick

@@ -126,20 +126,6 @@ void AddJitter(const JitterSpec& jitter, uint64_t seed, std::vector<TrajectoryKe
 
 }  // namespace
 
-Pose LookAtPose(const Eigen::Vector3d& position, const Eigen::Vector3d& target) {
-  const Eigen::Vector3d forward = target - position;
-  if (forward.norm() < 1e-9) throw std::invalid_argument("LookAtPose: position and target coincide");
-  const Eigen::Vector3d z = forward.normalized();
-  Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ());
-  if (x.norm() < 1e-6) {
-    // Straight up or down: keep the image's up along world +y.
-    x = z.cross(Eigen::Vector3d::UnitY());
-  }
-  x.normalize();
-  const Eigen::Vector3d y = z.cross(x);
-  return PoseFromAxes(position, x, y, z);
-}
-
 Pose HeadingPitchPose(const Eigen::Vector3d& position, double yaw, double pitch) {
   const Eigen::Vector3d heading(std::cos(yaw), std::sin(yaw), 0.0);
   const Eigen::Vector3d z = std::cos(pitch) * heading + std::sin(pitch) * Eigen::Vector3d::UnitZ();

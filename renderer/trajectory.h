@@ -10,15 +10,12 @@
 
 #include <Eigen/Core>
 
+#include "core/geometry.h"  // LookAtPose
 #include "core/pose.h"
 #include "renderer/scene.h"
 
 namespace yardstick {
 
-// A camera at `position` looking at `target`: optical axis (z) towards the target, image x to
-// the right and image y down, with the image's up as close to world +z as the view allows.
-// Throws std::invalid_argument when position and target coincide.
-Pose LookAtPose(const Eigen::Vector3d& position, const Eigen::Vector3d& target);
 // A camera whose optical axis points at heading `yaw_rad` (counter-clockwise from world +x)
 // and `pitch_rad` above the horizon (negative looks down; -pi/2 straight down, then the image's
 // up points along the heading).

@@ -21,6 +21,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "core/geometry.h"
 #include "core/image_io.h"
 #include "core/rng.h"
 #include "renderer/frame_renderer.h"
@@ -35,15 +36,6 @@ namespace yardstick {
 namespace {
 
 const std::filesystem::path kAssets = YARDSTICK_ASSETS_DIR;
-
-Pose LookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
-  const Eigen::Vector3d z = (target - eye).normalized();
-  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
-  Pose pose = Pose::Identity();
-  pose.linear() << x, z.cross(x), z;
-  pose.translation() = eye;
-  return pose;
-}
 
 Pose MakePose(const Eigen::Vector3d& translation, const Eigen::Matrix3d& rotation) {
   Pose pose = Pose::Identity();
@@ -106,7 +98,7 @@ Scene PaperYardLikeScene(int size) {
 // The drone orbits the ground code at 3.5 m radius, 2.2 m up, looking at it; `t` in seconds.
 Pose OrbitPose(double t) {
   const double a = 0.35 * t;
-  return LookAt({3.5 * std::cos(a), 3.5 * std::sin(a), 2.2}, {0.0, 0.0, 0.3});
+  return LookAtPose({3.5 * std::cos(a), 3.5 * std::sin(a), 2.2}, {0.0, 0.0, 0.3});
 }
 
 struct Timing {

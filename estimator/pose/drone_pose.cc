@@ -4,17 +4,9 @@
 #include <cmath>
 #include <map>
 
-namespace yardstick {
+#include "core/geometry.h"
 
-double QuadArea(const std::array<Eigen::Vector2d, 4>& quad) {
-  double twice = 0.0;
-  for (int i = 0; i < 4; ++i) {
-    const Eigen::Vector2d& a = quad[i];
-    const Eigen::Vector2d& b = quad[(i + 1) % 4];
-    twice += a.x() * b.y() - b.x() * a.y();
-  }
-  return 0.5 * twice;
-}
+namespace yardstick {
 
 namespace {
 
@@ -48,7 +40,7 @@ Correspondences GatePatternPoints(const Correspondences& all, const CameraModel&
 
 // Non-finite quads (which a reader never lets through) rank last instead of poisoning the sort.
 double SizeKey(const CodeDetection& code) {
-  const double area = std::abs(QuadArea(code.quad));
+  const double area = PolygonArea(code.quad);
   return std::isfinite(area) ? area : -1.0;
 }
 

@@ -20,10 +20,6 @@
 
 namespace yardstick {
 
-// Signed area of a 4-point polygon (shoelace), in square pixels; its absolute value ranks
-// codes by size in the image.
-double QuadArea(const std::array<Eigen::Vector2d, 4>& quad);
-
 // The decoded codes of one frame sorted by what their payload says.
 struct ClassifiedCodes {
   struct Ground {

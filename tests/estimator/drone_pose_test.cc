@@ -23,10 +23,6 @@ CodeDetection Square(const std::string& payload, double x, double y, double size
   return code;
 }
 
-TEST(DronePoseTest, QuadAreaIsTheShoelace) {
-  EXPECT_DOUBLE_EQ(QuadArea(Square("", 10, 10, 4).quad), 16.0);  // image rows down: TL, TR, BR, BL
-}
-
 TEST(DronePoseTest, ClassifiesPayloads) {
   FrameDetections frame;
   frame.codes = {Square("YS1:I:B", 0, 0, 10),

@@ -9,6 +9,11 @@ yardstick_add_test(plot_golden_test
   SOURCES plot_golden_test.cc
   LIBS yardstick::eval yardstick::core opencv_core opencv_imgcodecs)
 
+# Sweep files: fields, defaults and what a bad one's message names.
+yardstick_add_test(sweep_config_test
+  SOURCES sweep_config_test.cc
+  LIBS yardstick::eval yardstick::core)
+
 # `sweep merge`'s keys, completeness checks and aggregates on hand-made rows.
 yardstick_add_test(sweep_results_test
   SOURCES sweep_results_test.cc

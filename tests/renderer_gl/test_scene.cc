@@ -2,21 +2,11 @@
 
 #include <Eigen/Geometry>
 
+#include "core/geometry.h"
+
 namespace yardstick::testing {
 
-Pose LookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
-  const Eigen::Vector3d z = (target - eye).normalized();
-  Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ());
-  if (x.norm() < 1e-9) x = Eigen::Vector3d::UnitX();
-  x.normalize();
-  const Eigen::Vector3d y = z.cross(x);
-  Pose pose = Pose::Identity();
-  pose.linear().col(0) = x;
-  pose.linear().col(1) = y;
-  pose.linear().col(2) = z;
-  pose.translation() = eye;
-  return pose;
-}
+Pose LookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) { return LookAtPose(eye, target); }
 
 Scene OneMarkerScene() {
   Scene scene;

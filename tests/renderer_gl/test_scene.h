@@ -8,7 +8,8 @@
 
 namespace yardstick::testing {
 
-// T_world_camera of an OpenCV-axes camera at `eye` looking at `target`, world z up.
+// T_world_camera of an OpenCV-axes camera at `eye` looking at `target`, world z up
+// (core/geometry.h's LookAtPose).
 Pose LookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target);
 
 // A small scene: deliberately non-square pixels and an off-centre principal point, so a

@@ -5,21 +5,12 @@
 #include <random>
 #include <utility>
 
+#include "core/geometry.h"
 #include "core/marker_geometry.h"
 
 namespace yardstick::testing {
 
-Pose LookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
-  const Eigen::Vector3d z = (target - eye).normalized();
-  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();  // right
-  const Eigen::Vector3d y = z.cross(x);                                      // down
-  Pose pose = Pose::Identity();
-  pose.linear().col(0) = x;
-  pose.linear().col(1) = y;
-  pose.linear().col(2) = z;
-  pose.translation() = eye;
-  return pose;
-}
+Pose LookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) { return LookAtPose(eye, target); }
 
 Pose Rolled(const Pose& T_world_camera, double roll_rad) {
   Pose out = T_world_camera;

@@ -18,7 +18,7 @@
 namespace yardstick::testing {
 
 // T_world_camera of an OpenCV camera at `eye` looking at `target`, image rows running down
-// towards world -z (no roll). `eye` must not be straight above or below `target`.
+// towards world -z (no roll): core/geometry.h's LookAtPose.
 Pose LookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target);
 
 // Rotates a camera pose about its own optical axis by `roll_rad`.

@@ -1,0 +1,72 @@
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "core/error.h"
+#include "core/payload.h"
+#include "renderer/scene_yaml_sections.h"
+
+namespace fs = std::filesystem;
+
+namespace yardstick::scene_yaml {
+
+// Ground codes: the payload is built from the pose, and the pose is the payload's (position
+// in whole millimetres, yaw in whole degrees), so what the code says is exactly true.
+MarkerSpec ParseGroundCode(YamlMapReader& g, size_t index) {
+  GroundPayload payload;
+  payload.id = g.String("code_id", std::to_string(index));
+  const Eigen::Vector3d position = g.Vec<3>("position", Eigen::Vector3d::Zero());
+  payload.x_mm = std::llround(position.x() * 1000.0);
+  payload.y_mm = std::llround(position.y() * 1000.0);
+  payload.z_mm = std::llround(position.z() * 1000.0);
+  const double yaw = g.Double("yaw_deg", 0.0);
+  payload.yaw_deg = static_cast<int>(((std::lround(yaw) % 360) + 360) % 360);
+  const double side = g.Positive("side_m", 0.2);
+  payload.side_mm = static_cast<int>(std::lround(side * 1000.0));
+  MarkerSpec marker;
+  marker.kind = MarkerKind::kGround;
+  marker.id = g.String("id", "G" + std::to_string(index));
+  try {
+    marker.payload = FormatGroundPayload(payload);
+  } catch (const InputError& e) {
+    g.Fail(g.node(), g.Field("code_id"), "'" + payload.id + "'", e.what());
+  }
+  if (g.Has("payload")) {
+    const std::string given = g.RequiredString("payload");
+    if (given != marker.payload) {
+      g.Fail(g.Get("payload"), g.Field("payload"), "'" + given + "'",
+             "does not match the code's pose, which gives '" + marker.payload + "'");
+    }
+  }
+  marker.side_m = payload.side_mm / 1000.0;
+  marker.T_world_marker = GroundMarkerPose(payload);
+  g.Finish();
+  return marker;
+}
+
+MarkerSpec ParseExplicitMarker(YamlMapReader& m, size_t index) {
+  MarkerSpec marker;
+  char id[16];
+  std::snprintf(id, sizeof(id), "M%03zu", index + 1);
+  marker.id = m.String("id", id);
+  const std::string kind = m.RequiredString("kind");
+  if (kind == "ground") {
+    marker.kind = MarkerKind::kGround;
+  } else if (kind == "inventory") {
+    marker.kind = MarkerKind::kInventory;
+  } else {
+    m.Fail(m.Get("kind"), m.Field("kind"), "'" + kind + "'", "expected ground or inventory");
+  }
+  marker.payload = m.RequiredString("payload");
+  const PayloadParseResult parsed = ParsePayload(marker.payload);
+  if (!parsed.payload) m.Fail(m.Get("payload"), m.Field("payload"), "'" + marker.payload + "'", parsed.error);
+  if ((parsed.payload->kind == PayloadKind::kGround) != (marker.kind == MarkerKind::kGround)) {
+    m.Fail(m.Get("payload"), m.Field("payload"), "'" + marker.payload + "'", "does not match kind " + kind);
+  }
+  marker.side_m = m.Positive("side_m", 0.2);
+  marker.T_world_marker = m.Matrix(m.Require("T_world_marker"), m.Field("T_world_marker"));
+  m.Finish();
+  return marker;
+}
+
+}  // namespace yardstick::scene_yaml

@@ -1,0 +1,35 @@
+#pragma once
+
+// The sections of a scene file, each parsed by its own function (scene_yaml_*.cc); the top
+// level (scene_yaml.cc) calls them in order. Internal to renderer/.
+
+#include <cstddef>
+#include <filesystem>
+
+#include "core/yaml_reader.h"
+#include "renderer/scene.h"
+#include "renderer/scene_layout.h"
+#include "renderer/trajectory.h"
+
+namespace yardstick::scene_yaml {
+
+// `camera`: size, fps (into scene->fps), intrinsics by hfov_deg or fx/fy, distortion.
+void ParseCamera(YamlMapReader& c, Scene* scene);
+void ParseLighting(YamlMapReader& l, LightingSpec* lighting);
+void ParseGround(YamlMapReader& g, GroundSpec* ground);
+void ParseSensor(YamlMapReader& s, SensorSpec* sensor);
+
+// `ground_codes[index]`: the payload and the pose from each other.
+MarkerSpec ParseGroundCode(YamlMapReader& g, size_t index);
+// `markers[index]`: a marker given in full (kind, payload, T_world_marker).
+MarkerSpec ParseExplicitMarker(YamlMapReader& m, size_t index);
+
+// `objects[index]` with its codes; assets resolve against `scene_dir` (BuiltInScenesDir()).
+InventoryObject ParseObject(YamlMapReader& o, size_t index, const std::filesystem::path& scene_dir);
+// `inventory`: the generated layout's parameters.
+LayoutSpec ParseLayout(YamlMapReader& g, const std::filesystem::path& scene_dir);
+
+// `trajectory`: any of the five types, checked (spec.Check()).
+TrajectorySpec ParseTrajectory(YamlMapReader& t);
+
+}  // namespace yardstick::scene_yaml

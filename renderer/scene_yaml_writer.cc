@@ -1,0 +1,125 @@
+#include <yaml-cpp/yaml.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "renderer/scene_yaml.h"
+
+namespace yardstick {
+namespace {
+
+// The shortest text that reads back to the same double (0.2, not 0.20000000000000001).
+std::string Shortest(double v) {
+  char text[64];
+  for (int precision = 15; precision <= 17; ++precision) {
+    std::snprintf(text, sizeof(text), "%.*g", precision, v);
+    if (std::strtod(text, nullptr) == v) break;
+  }
+  return text;
+}
+
+void EmitVector(YAML::Emitter& out, const double* v, int n) {
+  out << YAML::Flow << YAML::BeginSeq;
+  for (int i = 0; i < n; ++i) out << Shortest(v[i]);
+  out << YAML::EndSeq;
+}
+
+void EmitMatrix(YAML::Emitter& out, const Pose& pose) {
+  const Eigen::Matrix4d m = pose.matrix();
+  out << YAML::Flow << YAML::BeginSeq;
+  for (int r = 0; r < 4; ++r) {
+    out << YAML::Flow << YAML::BeginSeq;
+    for (int c = 0; c < 4; ++c) out << Shortest(m(r, c));
+    out << YAML::EndSeq;
+  }
+  out << YAML::EndSeq;
+}
+
+}  // namespace
+
+std::string ResolvedSceneYaml(const Scene& scene) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << YAML::Comment(
+      "Resolved scene: every generated object, code and keyframe written out; loads into the same scene.");
+  out << YAML::BeginMap;
+  out << YAML::Key << "name" << YAML::Value << scene.name;
+  out << YAML::Key << "seed" << YAML::Value << scene.seed;
+  out << YAML::Key << "layout_seed" << YAML::Value << scene.layout_seed;
+  out << YAML::Key << "frames" << YAML::Value << scene.frame_count;
+  const CameraModel& c = scene.camera;
+  out << YAML::Key << "camera" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "width" << YAML::Value << c.width << YAML::Key << "height" << YAML::Value << c.height;
+  out << YAML::Key << "fps" << YAML::Value << Shortest(scene.fps);
+  out << YAML::Key << "fx" << YAML::Value << Shortest(c.fx) << YAML::Key << "fy" << YAML::Value << Shortest(c.fy);
+  out << YAML::Key << "cx" << YAML::Value << Shortest(c.cx) << YAML::Key << "cy" << YAML::Value << Shortest(c.cy);
+  out << YAML::Key << "distortion" << YAML::Value;
+  EmitVector(out, c.distortion.data(), 5);
+  out << YAML::EndMap;
+  const LightingSpec& l = scene.lighting;
+  out << YAML::Key << "lighting" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "sun_direction" << YAML::Value;
+  EmitVector(out, l.sun_direction_world.data(), 3);
+  out << YAML::Key << "sun_intensity" << YAML::Value << Shortest(l.sun_intensity);
+  out << YAML::Key << "ambient" << YAML::Value << Shortest(l.ambient);
+  out << YAML::Key << "shadows" << YAML::Value << l.shadows << YAML::EndMap;
+  const GroundSpec& g = scene.ground;
+  out << YAML::Key << "ground" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "half_extent_m" << YAML::Value << Shortest(g.half_extent_m);
+  out << YAML::Key << "texture" << YAML::Value << g.texture;
+  out << YAML::Key << "texture_tile_m" << YAML::Value << Shortest(g.texture_tile_m) << YAML::EndMap;
+  const SensorSpec& s = scene.sensor;
+  out << YAML::Key << "sensor" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "enabled" << YAML::Value << s.enabled;
+  out << YAML::Key << "exposure_s" << YAML::Value << Shortest(s.exposure_s);
+  out << YAML::Key << "motion_blur_subframes" << YAML::Value << s.motion_blur_subframes;
+  out << YAML::Key << "noise_sigma" << YAML::Value << Shortest(s.noise_sigma);
+  out << YAML::Key << "shot_noise" << YAML::Value << Shortest(s.shot_noise);
+  out << YAML::Key << "gain" << YAML::Value << Shortest(s.gain);
+  out << YAML::Key << "exposure_jitter" << YAML::Value << Shortest(s.exposure_jitter);
+  out << YAML::Key << "vignetting" << YAML::Value << Shortest(s.vignetting);
+  out << YAML::Key << "jpeg_quality" << YAML::Value << s.jpeg_quality;
+  out << YAML::Key << "defocus_sigma_px" << YAML::Value << Shortest(s.defocus_sigma_px) << YAML::EndMap;
+  // Markers with full poses (inventory codes included), then the objects without codes.
+  out << YAML::Key << "markers" << YAML::Value << YAML::BeginSeq;
+  for (const MarkerSpec& m : scene.markers) {
+    out << YAML::BeginMap;
+    out << YAML::Key << "id" << YAML::Value << m.id;
+    out << YAML::Key << "kind" << YAML::Value << (m.kind == MarkerKind::kGround ? "ground" : "inventory");
+    out << YAML::Key << "payload" << YAML::Value << YAML::DoubleQuoted << m.payload;
+    out << YAML::Key << "side_m" << YAML::Value << Shortest(m.side_m);
+    out << YAML::Key << "T_world_marker" << YAML::Value;
+    EmitMatrix(out, m.T_world_marker);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+  out << YAML::Key << "objects" << YAML::Value << YAML::BeginSeq;
+  for (const ObjectSpec& o : scene.objects) {
+    out << YAML::BeginMap;
+    out << YAML::Key << "id" << YAML::Value << o.id;
+    out << YAML::Key << "asset" << YAML::Value << o.asset.string();
+    out << YAML::Key << "size_m" << YAML::Value;
+    EmitVector(out, o.size_m.data(), 3);
+    out << YAML::Key << "T_world_object" << YAML::Value;
+    EmitMatrix(out, o.T_world_object);
+    out << YAML::Key << "colour" << YAML::Value;
+    EmitVector(out, o.colour_rgb.data(), 3);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+  out << YAML::Key << "trajectory" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "type" << YAML::Value << "keyframes";
+  out << YAML::Key << "keyframes" << YAML::Value << YAML::BeginSeq;
+  for (const TrajectoryKeyframe& k : scene.trajectory) {
+    out << YAML::BeginMap << YAML::Key << "t" << YAML::Value << Shortest(k.time_s);
+    out << YAML::Key << "T_world_camera" << YAML::Value;
+    EmitMatrix(out, k.T_world_camera);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq << YAML::EndMap;
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace yardstick

@@ -1,0 +1,117 @@
+#include "eval/sweep_config.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <string>
+
+#include "core/error.h"
+
+namespace fs = std::filesystem;
+
+namespace yardstick {
+namespace {
+
+class SweepConfigTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() / ("yardstick_sweep_config_" + std::to_string(::getpid()));
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+  }
+  void TearDown() override { fs::remove_all(root_); }
+
+  fs::path Write(const std::string& body) {
+    const fs::path path = root_ / "sweep.yaml";
+    std::ofstream(path) << "scene: " << YARDSTICK_SOURCE_DIR << "/scenes/test_estimate.yaml\n" << body;
+    return path;
+  }
+  std::string ErrorOf(const std::string& body) {
+    const fs::path path = Write(body);
+    try {
+      LoadSweepConfig(path);
+    } catch (const InputError& e) {
+      const std::string message = e.what();
+      EXPECT_EQ(message.rfind(path.string() + ":", 0), 0u) << message;  // every message starts at the file
+      return message;
+    }
+    ADD_FAILURE() << "expected an InputError for:\n" << body;
+    return "";
+  }
+  fs::path root_;
+};
+
+TEST_F(SweepConfigTest, ReadsEveryFieldInFileOrder) {
+  const SweepConfig config = LoadSweepConfig(Write(
+      "name: tiny\nseed: 4\ntrials_per_cell: 2\nscene_overrides:\n  frames: 6\n  camera.fps: 4.8\n"
+      "grid:\n  sensor.noise_sigma: [1, 6]\n  trajectory.altitude_m: 1.3\n"
+      "estimator:\n  segmenter: oracle\n  keypoints: [datazone, quad]\n  pnp: epnp\n  methods: [best, paper, best]\n"));
+  EXPECT_EQ(config.name, "tiny");
+  EXPECT_EQ(config.seed, 4u);
+  EXPECT_EQ(config.trials_per_cell, 2);
+  ASSERT_EQ(config.scene_overrides.size(), 2u);
+  EXPECT_EQ(config.scene_overrides[0], (std::pair<std::string, std::string>{"frames", "6"}));
+  EXPECT_EQ(config.scene_overrides[1], (std::pair<std::string, std::string>{"camera.fps", "4.8"}));
+  ASSERT_EQ(config.grid.size(), 2u);
+  EXPECT_EQ(config.grid[0].path, "sensor.noise_sigma");
+  EXPECT_EQ(config.grid[0].values, (std::vector<std::string>{"1", "6"}));
+  EXPECT_EQ(config.grid[1].path, "trajectory.altitude_m");
+  EXPECT_EQ(config.grid[1].values, std::vector<std::string>{"1.3"});
+  EXPECT_EQ(config.segmenter, "oracle");
+  EXPECT_EQ(config.keypoints, (std::vector<KeypointSet>{KeypointSet::kDataZone, KeypointSet::kQuad}));
+  EXPECT_EQ(config.pnp, std::vector<PnpMethod>{PnpMethod::kEpnp});
+  EXPECT_EQ(config.methods, (std::vector<std::string>{"best", "paper"}));  // a repeat counts once
+  EXPECT_EQ(config.trials(), 4);
+}
+
+TEST_F(SweepConfigTest, DefaultsWhereTheFileIsSilent) {
+  const SweepConfig config = LoadSweepConfig(Write("grid:\n  sensor.noise_sigma: 2\n"));
+  EXPECT_EQ(config.name, "sweep");
+  EXPECT_EQ(config.seed, 0u);
+  EXPECT_EQ(config.trials_per_cell, 1);
+  EXPECT_TRUE(config.scene_overrides.empty());
+  EXPECT_EQ(config.segmenter, "classical");
+  EXPECT_EQ(config.keypoints, std::vector<KeypointSet>{KeypointSet::kDataZone});
+  EXPECT_EQ(config.pnp, std::vector<PnpMethod>{PnpMethod::kIppe});
+  EXPECT_EQ(config.methods, std::vector<std::string>{"paper"});
+}
+
+TEST_F(SweepConfigTest, BadFilesNameTheLineFieldAndValue) {
+  EXPECT_NE(ErrorOf("grid:\n  a: [1]\nbogus: 1\n").find(":4:1: bogus: unknown key"), std::string::npos);
+  EXPECT_NE(
+      ErrorOf("grid:\n  a: [1]\nestimator:\n  pnp: [ippe]\n  solver: x\n").find(":6:3: estimator.solver: unknown key"),
+      std::string::npos);
+  EXPECT_NE(ErrorOf("grid: {}\n").find("grid = {}: must map at least one scene parameter"), std::string::npos);
+  EXPECT_NE(ErrorOf("seed: 1\n").find("grid: missing field (required in 'sweep')"), std::string::npos);
+  EXPECT_NE(ErrorOf("grid:\n  a: []\n").find(":3:6: grid.a = []: expected at least one value"), std::string::npos);
+  EXPECT_NE(ErrorOf("trials_per_cell: 0\ngrid:\n  a: [1]\n").find(":2:18: trials_per_cell = 0: must be at least 1"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("trials_per_cell: many\ngrid:\n  a: [1]\n").find("trials_per_cell = 'many': expected an integer"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("grid:\n  a: [1]\nestimator:\n  pnp: [ippe, p3p]\n").find(":5:15: estimator.pnp[1] = 'p3p':"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("grid:\n  a: [1]\nestimator:\n  methods: fast\n")
+                .find("estimator.methods = 'fast': expected paper or best"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("scene_overrides:\n  frames: [6, 7]\ngrid:\n  a: [1]\n")
+                .find("scene_overrides.frames = (a list): expected one plain value"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("grid: [1\n").find("YAML syntax error"), std::string::npos);
+}
+
+TEST_F(SweepConfigTest, AMissingSceneIsNamed) {
+  const fs::path path = root_ / "noscene.yaml";
+  std::ofstream(path) << "scene: no/such/scene.yaml\ngrid:\n  a: [1]\n";
+  try {
+    LoadSweepConfig(path);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(":1:8: scene = 'no/such/scene.yaml': does not exist"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(LoadSweepConfig(root_ / "absent.yaml"), InputError);
+}
+
+}  // namespace
+}  // namespace yardstick
