@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/json_io.h"
 #include "core/pose.h"
+#include "core/run_folder.h"
 #include "detector/frame_sources.h"
 #include "detector/front_half.h"
 #include "detector/segmenter.h"
@@ -95,8 +96,7 @@ int RunAblationCommand(AblationFlags& flags) {
     AblationRun run;
     run.run_dir = run_dir;
     run.truth = ReadRunTruth(run_dir);
-    const std::filesystem::path groundtruth = std::filesystem::path(run_dir) / "groundtruth.txt";
-    run.truth_trajectory = std::filesystem::exists(groundtruth) ? ReadTumFile(groundtruth) : std::vector<TumPose>{};
+    run.truth_trajectory = RunFolder(run_dir).ReadTruthTrajectoryIfAny();
     sources.push_back(OpenRunFolderFrames(run_dir));
     runs.push_back(std::move(run));
   }

@@ -1,8 +1,10 @@
 add_library(yardstick_core
   atomic_write.cc
   camera.cc
+  coco.cc
   geometry.cc
   image_io.cc
+  json_fields.cc
   image_list.cc
   json_io.cc
   marker_geometry.cc
@@ -14,6 +16,7 @@ add_library(yardstick_core
   qr_rectify.cc
   qr_symbol.cc
   rng.cc
+  run_folder.cc
   statistics.cc
   yaml_reader.cc
 )

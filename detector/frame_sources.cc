@@ -9,7 +9,7 @@
 #include "core/error.h"
 #include "core/image_io.h"
 #include "core/image_list.h"
-#include "core/json_io.h"
+#include "core/run_folder.h"
 
 namespace fs = std::filesystem;
 
@@ -94,16 +94,13 @@ class VideoSource final : public FrameSource {
 std::unique_ptr<FrameSource> OpenRunFolderFrames(const fs::path& run_dir) {
   std::error_code ec;
   if (!fs::is_directory(run_dir, ec)) throw InputError("--run '" + run_dir.string() + "' is not a folder");
-  const CameraModel camera = ReadCameraYaml(run_dir / "camera.yaml");
+  const RunFolder run(run_dir);
+  const CameraModel camera = run.ReadCamera();
+  const fs::path frames_dir = run.paths().frames_dir();
   const std::vector<fs::path> frames =
-      fs::is_directory(run_dir / "frames", ec) ? ListImageFiles(run_dir / "frames") : std::vector<fs::path>();
+      fs::is_directory(frames_dir, ec) ? ListImageFiles(frames_dir) : std::vector<fs::path>();
   if (frames.empty()) throw InputError("--run '" + run_dir.string() + "': frames/ holds no image");
-  double fps = 30.0;
-  if (fs::is_regular_file(run_dir / "manifest.json", ec)) {
-    const Json manifest = ReadJsonFile(run_dir / "manifest.json");
-    if (manifest.contains("fps") && manifest["fps"].is_number()) fps = manifest["fps"].get<double>();
-  }
-  return std::make_unique<ImageListSource>(frames, camera, fps, "run:" + run_dir.string());
+  return std::make_unique<ImageListSource>(frames, camera, run.ReadFrameRate(), "run:" + run_dir.string());
 }
 
 std::unique_ptr<FrameSource> OpenVideoFrames(const fs::path& video, const fs::path& camera_yaml) {

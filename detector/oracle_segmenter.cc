@@ -1,7 +1,5 @@
 #include "detector/oracle_segmenter.h"
 
-#include <cstdio>
-
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/error.h"
@@ -12,17 +10,16 @@ namespace fs = std::filesystem;
 
 namespace yardstick {
 
-OracleSegmenter::OracleSegmenter(fs::path run_dir) : masks_dir_(std::move(run_dir) / "masks") {
+OracleSegmenter::OracleSegmenter(fs::path run_dir) : paths_(std::move(run_dir)) {
   std::error_code ec;
-  if (!fs::is_directory(masks_dir_, ec)) {
-    throw InputError("--segmenter oracle needs a run folder with masks/, and '" + masks_dir_.string() + "' is missing");
+  if (!fs::is_directory(paths_.masks_dir(), ec)) {
+    throw InputError("--segmenter oracle needs a run folder with masks/, and '" + paths_.masks_dir().string() +
+                     "' is missing");
   }
 }
 
 cv::Mat OracleSegmenter::Segment(const Frame& frame) const {
-  char name[32];
-  std::snprintf(name, sizeof(name), "%06d.png", frame.index);
-  const fs::path path = masks_dir_ / name;
+  const fs::path path = paths_.mask(frame.index);
   const cv::Mat labels = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
   if (labels.empty()) throw InputError("oracle segmenter: cannot read '" + path.string() + "'");
   return labels > 0;

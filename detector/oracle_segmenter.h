@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "core/run_folder.h"
 #include "detector/segmenter.h"
 
 namespace yardstick {
@@ -15,7 +16,7 @@ class OracleSegmenter final : public Segmenter {
   std::string name() const override { return "oracle"; }
 
  private:
-  std::filesystem::path masks_dir_;
+  RunFolderPaths paths_;  // a run folder or a generated split: both keep masks/NNNNNN.png
 };
 
 }  // namespace yardstick

@@ -4,7 +4,6 @@
 #include <atomic>
 #include <cstdio>
 #include <exception>
-#include <fstream>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -13,8 +12,10 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "core/coco.h"
 #include "core/error.h"
 #include "core/progress.h"
+#include "core/run_folder.h"
 #include "detector/front_half.h"
 
 namespace fs = std::filesystem;
@@ -276,12 +277,6 @@ std::vector<ImageSegmentation> EvaluateItems(const std::vector<Item>& items, con
   return results;
 }
 
-std::string IndexedName(int index, const char* extension) {
-  char name[32];
-  std::snprintf(name, sizeof(name), "%06d%s", index, extension);
-  return name;
-}
-
 void RequireFile(const fs::path& path, const std::string& what) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw InputError(what + ": '" + path.string() + "' is missing");
@@ -290,13 +285,6 @@ void RequireFile(const fs::path& path, const std::string& what) {
 void RequireFolder(const fs::path& path, const std::string& what) {
   std::error_code ec;
   if (!fs::is_directory(path, ec)) throw InputError(what + ": '" + path.string() + "' is not a folder");
-}
-
-const Json& Field(const Json& object, const char* key, const fs::path& file, const std::string& where) {
-  if (!object.is_object() || !object.contains(key)) {
-    throw InputError("'" + file.string() + "': " + where + " has no field '" + key + "'");
-  }
-  return object[key];
 }
 
 }  // namespace
@@ -309,23 +297,10 @@ std::vector<ImageSegmentation> EvaluateDatasetSegmentation(const fs::path& split
   RequireFolder(split_dir / "masks", "--dataset");
   const fs::path annotations_path = split_dir / "annotations.json";
   RequireFile(annotations_path, "--dataset");
-  const Json coco = ReadJsonFile(annotations_path);
-  const Json& images = Field(coco, "images", annotations_path, "the top level");
-  const Json& annotations = Field(coco, "annotations", annotations_path, "the top level");
-  if (!images.is_array() || !annotations.is_array()) {
-    throw InputError("'" + annotations_path.string() + "': 'images' and 'annotations' must be arrays");
-  }
+  const std::vector<CocoImage> images = ReadCocoAnnotations(annotations_path);
   std::vector<Item> all;
-  std::unordered_map<int64_t, size_t> by_id;
   for (size_t i = 0; i < images.size(); ++i) {
-    const std::string where = "images[" + std::to_string(i) + "]";
-    const Json& id = Field(images[i], "id", annotations_path, where);
-    const Json& file_name = Field(images[i], "file_name", annotations_path, where);
-    if (!id.is_number_integer() || !file_name.is_string()) {
-      throw InputError("'" + annotations_path.string() + "': " + where +
-                       " needs an integer 'id' and a string 'file_name'");
-    }
-    const std::string base = fs::path(file_name.get<std::string>()).filename().string();
+    const std::string base = fs::path(images[i].file_name).filename().string();
     Item item;
     item.name = "images/" + base;
     item.image = split_dir / "images" / base;
@@ -335,27 +310,11 @@ std::vector<ImageSegmentation> EvaluateDatasetSegmentation(const fs::path& split
     } catch (const std::exception&) {
       item.index = static_cast<int>(i);  // the oracle segmenter needs NNNNNN names
     }
-    if (!by_id.emplace(id.get<int64_t>(), all.size()).second) {
-      throw InputError("'" + annotations_path.string() + "': " + where + ".id = " + std::to_string(id.get<int64_t>()) +
-                       " is repeated");
+    for (const CocoCode& code : images[i].codes) {
+      item.readable.push_back(code.payload);
+      item.in_view.push_back(code.payload);
     }
     all.push_back(std::move(item));
-  }
-  for (size_t a = 0; a < annotations.size(); ++a) {
-    const std::string where = "annotations[" + std::to_string(a) + "]";
-    const Json& image_id = Field(annotations[a], "image_id", annotations_path, where);
-    const Json& payload = Field(annotations[a], "payload", annotations_path, where);
-    if (!image_id.is_number_integer() || !payload.is_string()) {
-      throw InputError("'" + annotations_path.string() + "': " + where +
-                       " needs an integer 'image_id' and a string 'payload'");
-    }
-    auto it = by_id.find(image_id.get<int64_t>());
-    if (it == by_id.end()) {
-      throw InputError("'" + annotations_path.string() + "': " + where +
-                       ".image_id = " + std::to_string(image_id.get<int64_t>()) + " names no image");
-    }
-    all[it->second].readable.push_back(payload.get<std::string>());
-    all[it->second].in_view.push_back(payload.get<std::string>());
   }
   std::sort(all.begin(), all.end(), [](const Item& x, const Item& y) { return x.name < y.name; });
   std::vector<Item> items;
@@ -374,72 +333,34 @@ std::vector<ImageSegmentation> EvaluateRunSegmentation(const fs::path& run_dir, 
   RequireFolder(run_dir, "--run");
   RequireFolder(run_dir / "frames", "--run");
   RequireFolder(run_dir / "masks", "--run");
-  const fs::path markers_path = run_dir / "markers.json", frames_path = run_dir / "frames.jsonl";
-  RequireFile(markers_path, "--run");
-  RequireFile(frames_path, "--run");
-  const Json markers_json = ReadJsonFile(markers_path);
-  const Json& markers = Field(markers_json, "markers", markers_path, "the top level");
-  if (!markers.is_array()) throw InputError("'" + markers_path.string() + "': 'markers' must be an array");
+  const RunFolder run(run_dir);
   std::unordered_map<std::string, std::string> payload_of;
-  for (size_t m = 0; m < markers.size(); ++m) {
-    const std::string where = "markers[" + std::to_string(m) + "]";
-    const Json& id = Field(markers[m], "id", markers_path, where);
-    const Json& payload = Field(markers[m], "payload", markers_path, where);
-    if (!id.is_string() || !payload.is_string()) {
-      throw InputError("'" + markers_path.string() + "': " + where + " needs a string 'id' and 'payload'");
-    }
-    payload_of[id.get<std::string>()] = payload.get<std::string>();
-  }
-  std::ifstream in(frames_path);
-  if (!in) throw InputError("cannot read '" + frames_path.string() + "'");
+  for (const MarkerRecord& marker : run.ReadMarkers()) payload_of[marker.id] = marker.payload;
+  const std::vector<FrameRecord> records = run.ReadFrameRecords();
+  const std::string frames_file = "'" + run.paths().frames_jsonl().string() + "'";
   std::vector<Item> items;
-  std::string line;
-  for (int line_number = 1, frame_number = 0; std::getline(in, line); ++line_number) {
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const int position = frame_number++;
-    if (position % options.stride != 0) continue;
-    const std::string where = "line " + std::to_string(line_number);
-    Json frame;
-    try {
-      frame = Json::parse(line);
-    } catch (const Json::parse_error& e) {
-      throw InputError("'" + frames_path.string() + "' " + where + ": " + e.what());
-    }
-    const Json& index = Field(frame, "frame", frames_path, where);
-    const Json& in_view = Field(frame, "markers", frames_path, where);
-    if (!index.is_number_integer() || !in_view.is_array()) {
-      throw InputError("'" + frames_path.string() + "' " + where + " needs an integer 'frame' and an array 'markers'");
-    }
+  for (size_t position = 0; position < records.size(); position += static_cast<size_t>(options.stride)) {
+    const FrameRecord& record = records[position];
     Item item;
-    item.index = index.get<int>();
-    item.mask = run_dir / "masks" / IndexedName(item.index, ".png");
-    item.image = run_dir / "frames" / IndexedName(item.index, ".png");
-    std::error_code ec;
-    if (!fs::is_regular_file(item.image, ec)) item.image = run_dir / "frames" / IndexedName(item.index, ".jpg");
+    item.index = record.frame;
+    item.mask = run.paths().mask(item.index);
+    item.image = run.FrameImage(item.index);
     item.name = "frames/" + item.image.filename().string();
     RequireFile(item.image, "--run");
     RequireFile(item.mask, "--run");
-    for (size_t k = 0; k < in_view.size(); ++k) {
-      const std::string at = where + " markers[" + std::to_string(k) + "]";
-      const Json& id = Field(in_view[k], "id", frames_path, at);
-      const Json& in_image = Field(in_view[k], "in_image", frames_path, at);
-      const Json& side_px = Field(in_view[k], "side_px", frames_path, at);
-      if (!id.is_string() || !in_image.is_boolean() || !side_px.is_number()) {
-        throw InputError("'" + frames_path.string() + "' " + at +
-                         " needs a string 'id', a boolean 'in_image' and a number 'side_px'");
-      }
-      auto payload = payload_of.find(id.get<std::string>());
+    for (size_t k = 0; k < record.markers.size(); ++k) {
+      const FrameMarkerRecord& marker = record.markers[k];
+      auto payload = payload_of.find(marker.id);
       if (payload == payload_of.end()) {
-        throw InputError("'" + frames_path.string() + "' " + at + ".id = '" + id.get<std::string>() +
-                         "' is not in markers.json");
+        throw InputError(frames_file + " frame " + std::to_string(record.frame) + ": markers[" + std::to_string(k) +
+                         "].id = \"" + marker.id + "\" is not in markers.json");
       }
       item.in_view.push_back(payload->second);
-      if (in_image.get<bool>() && side_px.get<double>() >= options.min_side_px)
-        item.readable.push_back(payload->second);
+      if (marker.in_image && marker.side_px >= options.min_side_px) item.readable.push_back(payload->second);
     }
     items.push_back(std::move(item));
   }
-  if (items.empty()) throw InputError("'" + frames_path.string() + "' lists no frame");
+  if (items.empty()) throw InputError(frames_file + " lists no frame");
   return EvaluateItems(items, segmenter, options);
 }
 

@@ -1,6 +1,5 @@
 add_library(yardstick_generator
   background_library.cc
-  coco.cc
   composite.cc
   dataset_writer.cc
   generator_options.cc

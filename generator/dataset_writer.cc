@@ -13,13 +13,13 @@
 #include <opencv2/core.hpp>
 
 #include "core/atomic_write.h"
+#include "core/coco.h"
 #include "core/error.h"
 #include "core/image_io.h"
 #include "core/json_io.h"
 #include "core/progress.h"
 #include "core/rng.h"
 #include "generator/background_library.h"
-#include "generator/coco.h"
 #include "generator/payload_sampler.h"
 #include "yardstick/version.h"
 

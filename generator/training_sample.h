@@ -5,6 +5,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "core/coco.h"
 #include "generator/placement.h"
 
 namespace yardstick {
@@ -13,11 +14,8 @@ class BackgroundLibrary;
 class Rng;
 struct GeneratorOptions;
 
-struct CodeAnnotation {
-  std::string payload;
-  Quad corners;           // symbol corners TL, TR, BR, BL (quiet zone excluded), image pixels
-  bool occluded = false;  // an occluder covers part of it (and is cut from the mask)
-};
+// A code as annotations.json records it (payload, corners, occluded).
+using CodeAnnotation = CocoCode;
 
 struct TrainingSample {
   cv::Mat image;  // 8UC3 BGR

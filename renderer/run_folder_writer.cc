@@ -3,7 +3,6 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <fstream>
 #include <stdexcept>
 
@@ -20,18 +19,6 @@ namespace fs = std::filesystem;
 
 namespace yardstick {
 namespace {
-
-Json PointsJson(const std::array<Eigen::Vector2d, 4>& points) {
-  Json list = Json::array();
-  for (const Eigen::Vector2d& p : points) list.push_back({p.x(), p.y()});
-  return list;
-}
-
-Json PointsJson(const std::array<Eigen::Vector3d, 4>& points) {
-  Json list = Json::array();
-  for (const Eigen::Vector3d& p : points) list.push_back({p.x(), p.y(), p.z()});
-  return list;
-}
 
 void WriteBytes(const fs::path& path, const std::vector<uint8_t>& bytes) {
   std::ofstream out(path, std::ios::binary);
@@ -56,12 +43,6 @@ void WriteDepthExr(const fs::path& path, const cv::Mat& depth) {
 }
 
 }  // namespace
-
-std::string IndexedFileName(int index, const char* extension) {
-  char name[32];
-  std::snprintf(name, sizeof(name), "%06d%s", index, extension);
-  return name;
-}
 
 std::vector<MarkerInFrame> MarkersInView(const Scene& scene, const Pose& T_world_camera, const cv::Mat& mask) {
   std::vector<int> counts;
@@ -90,46 +71,52 @@ std::vector<MarkerInFrame> MarkersInView(const Scene& scene, const Pose& T_world
   return in_view;
 }
 
-Json FrameRecordJson(const Scene& scene, int index, double timestamp_s, const std::vector<MarkerInFrame>& markers) {
-  Json list = Json::array();
+FrameRecord MakeFrameRecord(const Scene& scene, int index, double timestamp_s,
+                            const std::vector<MarkerInFrame>& markers) {
+  FrameRecord record;
+  record.frame = index;
+  record.timestamp_s = timestamp_s;
   for (const MarkerInFrame& m : markers) {
     const MarkerSpec& marker = scene.markers[m.marker_index];
-    Json entry = {{"id", marker.id},
-                  {"mask_id", marker.mask_id},
-                  {"kind", marker.kind == MarkerKind::kGround ? "ground" : "inventory"},
-                  {"quad", PointsJson(m.view.quad)},
-                  {"datazone", PointsJson(m.view.datazone)},
-                  {"centre", {m.view.centre.x(), m.view.centre.y()}},
-                  {"in_image", m.view.in_image},
-                  {"side_px", m.view.min_side_px},
-                  {"distance_m", m.view.distance_m},
-                  {"viewing_angle_deg", m.view.viewing_angle_deg}};
+    FrameMarkerRecord entry;
+    entry.id = marker.id;
+    entry.mask_id = marker.mask_id;
+    entry.ground = marker.kind == MarkerKind::kGround;
+    entry.quad = m.view.quad;
+    entry.datazone = m.view.datazone;
+    entry.centre = m.view.centre;
+    entry.in_image = m.view.in_image;
+    entry.side_px = m.view.min_side_px;
+    entry.distance_m = m.view.distance_m;
+    entry.viewing_angle_deg = m.view.viewing_angle_deg;
     if (m.visible_pixels >= 0) {
-      entry["visible_pixels"] = m.visible_pixels;
-      entry["visible_fraction"] = m.visible_fraction;
-    } else {
-      entry["visible_fraction"] = nullptr;
+      entry.visible_pixels = m.visible_pixels;
+      entry.visible_fraction = m.visible_fraction;
     }
-    list.push_back(entry);
+    record.markers.push_back(std::move(entry));
   }
-  return {{"frame", index}, {"timestamp", timestamp_s}, {"markers", list}};
+  return record;
 }
 
-Json MarkersJson(const Scene& scene) {
-  Json list = Json::array();
+Json FrameRecordJson(const Scene& scene, int index, double timestamp_s, const std::vector<MarkerInFrame>& markers) {
+  return FrameRecordJson(MakeFrameRecord(scene, index, timestamp_s, markers));
+}
+
+std::vector<MarkerRecord> MakeMarkerRecords(const Scene& scene) {
+  std::vector<MarkerRecord> records;
   for (const MarkerSpec& m : scene.markers) {
-    list.push_back({{"id", m.id},
-                    {"kind", m.kind == MarkerKind::kGround ? "ground" : "inventory"},
-                    {"payload", m.payload},
-                    {"side", m.side_m},
-                    {"mask_id", m.mask_id},
-                    {"T_world_marker", PoseToJson(m.T_world_marker)},
-                    {"quad", PointsJson(MarkerQuadInWorld(m))},
-                    {"datazone", PointsJson(MarkerDataZoneInWorld(m))}});
+    MarkerRecord record;
+    record.id = m.id;
+    record.ground = m.kind == MarkerKind::kGround;
+    record.payload = m.payload;
+    record.side_m = m.side_m;
+    record.mask_id = m.mask_id;
+    record.T_world_marker = m.T_world_marker;
+    record.quad_world = MarkerQuadInWorld(m);
+    record.datazone_world = MarkerDataZoneInWorld(m);
+    records.push_back(std::move(record));
   }
-  return {{"qr", {{"version", 3}, {"ec_level", "H"}, {"modules", 29}, {"quiet_zone_modules", 4}}},
-          {"units", "metres; side is the 29-module symbol without its quiet zone"},
-          {"markers", list}};
+  return records;
 }
 
 struct RunFolderWriter::Impl {
@@ -148,20 +135,19 @@ RunFolderWriter::RunFolderWriter(const Scene& scene, RunFolderOptions options) :
   const RunFolderOptions& o = impl_->options;
   CheckOutputDirectory(o.out, o.overwrite, "--out");
   impl_->staged = std::make_unique<StagedDirectory>(o.out, o.overwrite);
-  const fs::path& dir = impl_->staged->staging();
-  fs::create_directories(dir / "frames");
-  fs::create_directories(dir / "masks");
-  if (o.depth) fs::create_directories(dir / "depth");
-  WriteCameraYaml(dir / "camera.yaml", scene.camera);
-  WriteJsonAtomic(dir / "markers.json", MarkersJson(scene));
-  WriteFileAtomic(dir / "scene.yaml", ResolvedSceneYaml(scene));
+  const RunFolderPaths paths(impl_->staged->staging());
+  fs::create_directories(paths.frames_dir());
+  fs::create_directories(paths.masks_dir());
+  if (o.depth) fs::create_directories(paths.depth_dir());
+  WriteCameraYaml(paths.camera_yaml(), scene.camera);
+  WriteJsonAtomic(paths.markers_json(), MarkersFileJson(MakeMarkerRecords(scene)));
+  WriteFileAtomic(paths.scene_yaml(), ResolvedSceneYaml(scene));
   if (o.video) {
     impl_->video = std::make_unique<cv::VideoWriter>();
     const bool opened =
-        impl_->video->open((dir / "video.mp4").string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'),
+        impl_->video->open(paths.video().string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'),
                            scene.fps, cv::Size(scene.camera.width, scene.camera.height), true);
-    if (!opened)
-      throw std::runtime_error("OpenCV videoio (FFmpeg, mp4v) cannot open '" + (dir / "video.mp4").string() + "'");
+    if (!opened) throw std::runtime_error("OpenCV videoio (FFmpeg, mp4v) cannot open '" + paths.video().string() + "'");
   }
 }
 
@@ -171,16 +157,17 @@ const fs::path& RunFolderWriter::staging() const { return impl_->staged->staging
 
 void RunFolderWriter::WriteFrameFiles(int index, const cv::Mat& image, const cv::Mat& mask,
                                       const cv::Mat& depth) const {
-  const fs::path& dir = impl_->staged->staging();
-  if (impl_->options.format == FrameFormat::kPng) {
-    WriteBytes(dir / "frames" / IndexedFileName(index, ".png"), EncodePng(image));
+  const RunFolderPaths paths(impl_->staged->staging());
+  const FrameFormat format = impl_->options.format;
+  if (format == FrameFormat::kPng) {
+    WriteBytes(paths.frame_image(index, format), EncodePng(image));
   } else {
     std::vector<uint8_t> bytes;
     cv::imencode(".jpg", image, bytes, {cv::IMWRITE_JPEG_QUALITY, impl_->options.jpeg_quality});
-    WriteBytes(dir / "frames" / IndexedFileName(index, ".jpg"), bytes);
+    WriteBytes(paths.frame_image(index, format), bytes);
   }
-  if (!mask.empty()) WriteBytes(dir / "masks" / IndexedFileName(index, ".png"), EncodePng(mask));
-  if (impl_->options.depth && !depth.empty()) WriteDepthExr(dir / "depth" / IndexedFileName(index, ".exr"), depth);
+  if (!mask.empty()) WriteBytes(paths.mask(index), EncodePng(mask));
+  if (impl_->options.depth && !depth.empty()) WriteDepthExr(paths.depth(index), depth);
 }
 
 void RunFolderWriter::AppendFrame(int index, const cv::Mat& image, const Pose& T_world_camera, const Json& record) {
@@ -192,14 +179,14 @@ void RunFolderWriter::AppendFrame(int index, const cv::Mat& image, const Pose& T
 }
 
 void RunFolderWriter::Finish(const Json& manifest) {
-  const fs::path& dir = impl_->staged->staging();
+  const RunFolderPaths paths(impl_->staged->staging());
   if (impl_->video) {
     impl_->video->release();
     impl_->video.reset();
   }
-  WriteFileAtomic(dir / "groundtruth.txt", impl_->tum);
-  WriteFileAtomic(dir / "frames.jsonl", impl_->jsonl);
-  WriteJsonAtomic(dir / "manifest.json", manifest);
+  WriteFileAtomic(paths.groundtruth_txt(), impl_->tum);
+  WriteFileAtomic(paths.frames_jsonl(), impl_->jsonl);
+  WriteJsonAtomic(paths.manifest_json(), manifest);
   impl_->staged->Commit();
 }
 

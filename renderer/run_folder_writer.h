@@ -1,9 +1,10 @@
 #pragma once
 
-// The run folder of docs/design/contract.md §4: frames/NNNNNN.png (or .jpg), video.mp4, camera.yaml,
-// groundtruth.txt (TUM), frames.jsonl, markers.json, masks/NNNNNN.png (16-bit),
-// depth/NNNNNN.exr (optional), scene.yaml (resolved), manifest.json. Built in a staging folder
-// and renamed into place by Finish(), so a failed run leaves nothing at the destination.
+// The run folder of docs/design/contract.md §4 (its paths and records: core/run_folder.h):
+// frames/NNNNNN.png (or .jpg), video.mp4, camera.yaml, groundtruth.txt (TUM), frames.jsonl,
+// markers.json, masks/NNNNNN.png (16-bit), depth/NNNNNN.exr (optional), scene.yaml (resolved),
+// manifest.json. Built in a staging folder and renamed into place by Finish(), so a failed run
+// leaves nothing at the destination.
 
 #include <filesystem>
 #include <memory>
@@ -16,6 +17,7 @@
 
 #include "core/json_io.h"
 #include "core/pose.h"
+#include "core/run_folder.h"
 #include "renderer/ground_truth.h"
 #include "renderer/scene.h"
 
@@ -37,12 +39,12 @@ struct MarkerInFrame {
 // image, and (when `mask` is given, 16UC1 as delivered, distorted) with at least one pixel.
 std::vector<MarkerInFrame> MarkersInView(const Scene& scene, const Pose& T_world_camera, const cv::Mat& mask);
 
-// Line i+1 of frames.jsonl.
+// Line i+1 of frames.jsonl (core/run_folder.h's record, which also writes it as JSON).
+FrameRecord MakeFrameRecord(const Scene& scene, int index, double timestamp_s,
+                            const std::vector<MarkerInFrame>& markers);
 Json FrameRecordJson(const Scene& scene, int index, double timestamp_s, const std::vector<MarkerInFrame>& markers);
-// markers.json: every marker with its pose, world quad and data-zone points.
-Json MarkersJson(const Scene& scene);
-
-enum class FrameFormat { kPng, kJpg };
+// markers.json's records: every marker with its pose, world quad and data-zone points.
+std::vector<MarkerRecord> MakeMarkerRecords(const Scene& scene);
 
 struct RunFolderOptions {
   std::filesystem::path out;
@@ -52,8 +54,6 @@ struct RunFolderOptions {
   FrameFormat format = FrameFormat::kPng;
   int jpeg_quality = 95;  // --format jpg
 };
-
-std::string IndexedFileName(int index, const char* extension);
 
 class RunFolderWriter {
  public:

@@ -25,6 +25,7 @@
 
 #include "core/marker_geometry.h"
 #include "core/pose.h"
+#include "core/run_folder.h"
 #include "detector/classical_segmenter.h"
 #include "detector/code_reader.h"
 #include "detector/frame_sources.h"
@@ -241,11 +242,11 @@ struct Cost {
   }
 };
 
-int RunFolder(const std::string& run, int max_frames, const std::string& spec) {
+int MeasureRunFolder(const std::string& run, int max_frames, const std::string& spec) {
   std::unique_ptr<FrameSource> source = OpenRunFolderFrames(run);
   const CameraModel camera = source->camera();
   const std::vector<TruthMarker> truth = ReadRunTruth(run);
-  const std::vector<TumPose> trajectory = ReadTumFile(std::filesystem::path(run) / "groundtruth.txt");
+  const std::vector<TumPose> trajectory = RunFolder(run).ReadTruthTrajectory();
   std::map<std::string, const TruthMarker*> by_payload;
   for (const TruthMarker& m : truth) by_payload[m.payload] = &m;
   const std::unique_ptr<Segmenter> segmenter = MakeSegmenter(spec, run);
@@ -371,5 +372,5 @@ int main(int argc, char** argv) {
     return Synthetic(argc > 2 ? std::atoi(argv[2]) : 200, argc > 3 ? std::atof(argv[3]) : 0.8,
                      argc > 4 ? std::atof(argv[4]) : 2.0);
   }
-  return RunFolder(first, argc > 2 ? std::atoi(argv[2]) : 300, argc > 3 ? argv[3] : "classical");
+  return MeasureRunFolder(first, argc > 2 ? std::atoi(argv[2]) : 300, argc > 3 ? argv[3] : "classical");
 }

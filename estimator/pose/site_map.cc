@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "core/json_io.h"
+#include "core/run_folder.h"
 
 namespace yardstick {
 
@@ -12,21 +13,18 @@ namespace {
 // A run folder's markers.json: its ground-kind markers, with the poses the renderer drew.
 SiteMap FromMarkersJson(const Json& root, const std::string& where) {
   SiteMap map;
-  for (size_t i = 0; i < root["markers"].size(); ++i) {
-    const Json& m = root["markers"][i];
+  const std::vector<MarkerRecord> markers = MarkersFromJson(root, where);
+  for (size_t i = 0; i < markers.size(); ++i) {
+    const MarkerRecord& m = markers[i];
     const std::string field = where + ": markers[" + std::to_string(i) + "]";
-    if (!m.is_object() || m.value("kind", "") != "ground") continue;
-    if (!m.contains("payload") || !m["payload"].is_string()) throw InputError(field + ".payload: expected a string");
-    const PayloadParseResult parsed = ParsePayload(m["payload"].get<std::string>());
+    if (!m.ground) continue;
+    const PayloadParseResult parsed = ParsePayload(m.payload);
     if (!parsed.payload || parsed.payload->kind != PayloadKind::kGround) {
       throw InputError(field + ".payload: not a ground payload: " + parsed.error);
     }
-    if (!m.contains("side") || !m["side"].is_number() || !(m["side"].get<double>() > 0.0)) {
-      throw InputError(field + ".side: expected a positive number of metres");
-    }
     SiteReference reference;
-    reference.side_m = m["side"].get<double>();
-    reference.T_world_marker = PoseFromJson(m["T_world_marker"], field + ".T_world_marker");
+    reference.side_m = m.side_m;
+    reference.T_world_marker = m.T_world_marker;
     if (!map.emplace(parsed.payload->ground.id, reference).second) {
       throw InputError(field + ".payload: ground id '" + parsed.payload->ground.id + "' is listed twice");
     }

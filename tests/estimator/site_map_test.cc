@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/run_folder.h"
 
 namespace yardstick {
 namespace {
@@ -67,6 +68,33 @@ TEST_F(SiteMapTest, ReadsReferencesAndNamesBadFields) {
               identity + R"(}, {"id": "W1", "side_m": 0.2, "T_world_marker": )" + identity + "}]}")
           .find("twice"),
       std::string::npos);
+}
+
+// A run's markers.json (core/run_folder.h's format) is a site map of its ground markers.
+TEST_F(SiteMapTest, ReadsARunsMarkersJson) {
+  std::vector<MarkerRecord> markers(2);
+  markers[0].id = "G0";
+  markers[0].ground = true;
+  markers[0].payload = "YS1:G:W7:+0:+0:+0:0:200";
+  markers[0].side_m = 0.3;
+  markers[0].mask_id = 1;
+  markers[0].T_world_marker.translation() = Eigen::Vector3d(1.0, 2.0, 1.5);
+  markers[1].id = "I1";
+  markers[1].payload = "YS1:I:BOX";
+  markers[1].side_m = 0.2;
+  markers[1].mask_id = 2;
+  const SiteMap map = ReadSiteMap(Write(DumpJson(MarkersFileJson(markers))));
+  ASSERT_EQ(map.size(), 1u);
+  EXPECT_EQ(map.at("W7").side_m, 0.3);
+  EXPECT_EQ(map.at("W7").T_world_marker.translation(), Eigen::Vector3d(1.0, 2.0, 1.5));
+  Json broken = MarkersFileJson(markers);
+  broken["markers"][1]["side"] = "wide";
+  try {
+    ReadSiteMap(Write(DumpJson(broken)));
+    ADD_FAILURE() << "a malformed markers.json is bad input";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("markers[1].side = \"wide\""), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

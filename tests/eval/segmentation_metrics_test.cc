@@ -19,6 +19,7 @@
 #include "core/json_io.h"
 #include "core/qr_raster.h"
 #include "core/qr_symbol.h"
+#include "core/run_folder.h"
 #include "eval/segmentation_metrics.h"
 
 namespace fs = std::filesystem;
@@ -151,17 +152,34 @@ class RunFolderSegmentationTest : public TempDir {
     const int symbol = at + kQuietZoneModules * 8;
     mask(cv::Rect(symbol, symbol, kQrModules * 8, kQrModules * 8)).setTo(7);
     ASSERT_TRUE(cv::imwrite((run_ / "masks" / "000000.png").string(), mask));
-    Json markers = {{"markers", Json::array({{{"id", "I1"}, {"payload", payload}, {"mask_id", 7}},
-                                             {{"id", "I2"}, {"payload", "YS1:I:FAR"}, {"mask_id", 8}}})}};
-    WriteJsonAtomic(run_ / "markers.json", markers);
-    std::ofstream(run_ / "frames.jsonl")
-        << DumpJson({{"frame", 0},
-                     {"markers", Json::array({{{"id", "I1"}, {"in_image", true}, {"side_px", 232.0}},
-                                              {{"id", "I2"}, {"in_image", true}, {"side_px", 30.0}}})}},
-                    -1)
-        << "\n";
+    // Only id, payload, in_image and side_px matter here; the rest fills the format.
+    std::vector<MarkerRecord> markers(2);
+    markers[0].id = "I1";
+    markers[0].payload = payload;
+    markers[0].mask_id = 7;
+    markers[1].id = "I2";
+    markers[1].payload = "YS1:I:FAR";
+    markers[1].mask_id = 8;
+    for (MarkerRecord& m : markers) m.side_m = 0.2;
+    WriteJsonAtomic(run_ / "markers.json", MarkersFileJson(markers));
+    record_.markers.resize(2);
+    record_.markers[0] = InView("I1", 7, 232.0);
+    record_.markers[1] = InView("I2", 8, 30.0);
+    WriteFrames(record_);
+  }
+  static FrameMarkerRecord InView(const std::string& id, int mask_id, double side_px) {
+    FrameMarkerRecord m;
+    m.id = id;
+    m.mask_id = mask_id;
+    m.in_image = true;
+    m.side_px = side_px;
+    return m;
+  }
+  void WriteFrames(const FrameRecord& record) const {
+    std::ofstream(run_ / "frames.jsonl") << DumpJson(FrameRecordJson(record), -1);
   }
   fs::path run_;
+  FrameRecord record_;
 };
 
 TEST_F(RunFolderSegmentationTest, OracleGivesIouOneAndDecodesTheReadableCode) {
@@ -190,9 +208,15 @@ TEST_F(RunFolderSegmentationTest, MalformedInputIsInputError) {
   SegmentationEvalOptions options;
   options.quiet = true;
   const auto oracle = MakeSegmenter("oracle", run_);
-  std::ofstream(run_ / "frames.jsonl") << R"({"frame":0,"markers":[{"id":"NOPE","in_image":true,"side_px":99}]})"
-                                       << "\n";
-  EXPECT_THROW(EvaluateRunSegmentation(run_, *oracle, options), InputError);
+  FrameRecord unknown = record_;
+  unknown.markers[1].id = "NOPE";
+  WriteFrames(unknown);
+  try {
+    EvaluateRunSegmentation(run_, *oracle, options);
+    ADD_FAILURE() << "a marker id that markers.json lacks is bad input";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("markers[1].id = \"NOPE\""), std::string::npos) << e.what();
+  }
   fs::remove(run_ / "markers.json");
   EXPECT_THROW(EvaluateRunSegmentation(run_, *oracle, options), InputError);
   options.stride = 0;

@@ -16,6 +16,7 @@
 #include "core/json_io.h"
 #include "core/pose.h"
 #include "core/qr_decode.h"
+#include "core/run_folder.h"
 
 namespace fs = std::filesystem;
 
@@ -59,7 +60,7 @@ TEST_F(RenderCliTest, RendersTheSmallSceneTwiceIdentically) {
              &output),
       0)
       << output;
-  EXPECT_EQ(ReadTumFile(dir_ / "a" / "groundtruth.txt").size(), 12u);
+  EXPECT_EQ(RunFolder(dir_ / "a").ReadTruthTrajectory().size(), 12u);
   for (const char* file : {"frames/000005.png", "masks/000005.png", "depth/000005.exr", "frames.jsonl", "markers.json",
                            "scene.yaml", "video.mp4"}) {
     std::ifstream a(dir_ / "a" / file, std::ios::binary), b(dir_ / "b" / file, std::ios::binary);
@@ -94,59 +95,46 @@ TEST_F(RenderCliTest, GroundCodeDecodesInThePaperYard) {
                    &output),
             0)
       << output;
-  std::ifstream lines(out / "frames.jsonl");
-  std::string line;
+  const RunFolder run(out);
   int ground_eligible = 0, ground_decoded = 0, inventory_eligible = 0, inventory_decoded = 0;
-  const Json markers = ReadJsonFile(out / "markers.json");
-  std::map<std::string, std::string> payload_of;
-  for (const Json& m : markers["markers"]) payload_of[m["id"].get<std::string>()] = m["payload"].get<std::string>();
-  const CameraModel camera = ReadCameraYaml(out / "camera.yaml");
-  const std::vector<TumPose> poses = ReadTumFile(out / "groundtruth.txt");
+  std::map<std::string, MarkerRecord> marker_of;
+  for (const MarkerRecord& m : run.ReadMarkers()) marker_of[m.id] = m;
+  const CameraModel camera = run.ReadCamera();
+  const std::vector<TumPose> poses = run.ReadTruthTrajectory();
   ASSERT_EQ(poses.size(), 4u);
-  std::map<std::string, Json> marker_of;
-  for (const Json& m : markers["markers"]) marker_of[m["id"].get<std::string>()] = m;
   double worst_px = 0.0;
-  while (std::getline(lines, line)) {
-    const Json record = Json::parse(line);
+  for (const FrameRecord& record : run.ReadFrameRecords()) {
     // frames.jsonl = projection of markers.json by groundtruth.txt and camera.yaml.
-    const Pose T_camera_world = poses[record["frame"].get<size_t>()].T_world_camera.inverse();
-    for (const Json& seen : record["markers"]) {
-      const Json& marker = marker_of.at(seen["id"].get<std::string>());
-      for (const char* key : {"quad", "datazone"}) {
-        for (int k = 0; k < 4; ++k) {
-          const Eigen::Vector3d world(marker[key][k][0].get<double>(), marker[key][k][1].get<double>(),
-                                      marker[key][k][2].get<double>());
-          const Eigen::Vector2d pixel = camera.Project(T_camera_world * world);
-          worst_px = std::max(
-              worst_px, (pixel - Eigen::Vector2d(seen[key][k][0].get<double>(), seen[key][k][1].get<double>())).norm());
-        }
+    const Pose T_camera_world = poses[static_cast<size_t>(record.frame)].T_world_camera.inverse();
+    for (const FrameMarkerRecord& seen : record.markers) {
+      const MarkerRecord& marker = marker_of.at(seen.id);
+      for (int k = 0; k < 4; ++k) {
+        worst_px = std::max(worst_px, (camera.Project(T_camera_world * marker.quad_world[k]) - seen.quad[k]).norm());
+        worst_px =
+            std::max(worst_px, (camera.Project(T_camera_world * marker.datazone_world[k]) - seen.datazone[k]).norm());
       }
     }
-    char name[32];
-    std::snprintf(name, sizeof(name), "%06d.png", record["frame"].get<int>());
-    const cv::Mat image = cv::imread((out / "frames" / name).string(), cv::IMREAD_COLOR);
+    const cv::Mat image =
+        cv::imread(run.paths().frame_image(record.frame, FrameFormat::kPng).string(), cv::IMREAD_COLOR);
     ASSERT_FALSE(image.empty());
-    for (const Json& seen : record["markers"]) {
-      if (!seen["in_image"].get<bool>() || seen["side_px"].get<double>() < 60.0 ||
-          seen["visible_fraction"].get<double>() < 0.99)
-        continue;
+    for (const FrameMarkerRecord& seen : record.markers) {
+      if (!seen.in_image || seen.side_px < 60.0 || seen.visible_fraction.value_or(0.0) < 0.99) continue;
       // Decode a crop around the ground-truth quad with room for the quiet zone, as the
       // estimator does after segmentation (ZXing finds few of many codes in a whole frame).
       double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
-      for (const Json& p : seen["quad"]) {
-        x0 = std::min(x0, p[0].get<double>());
-        x1 = std::max(x1, p[0].get<double>());
-        y0 = std::min(y0, p[1].get<double>());
-        y1 = std::max(y1, p[1].get<double>());
+      for (const Eigen::Vector2d& p : seen.quad) {
+        x0 = std::min(x0, p.x());
+        x1 = std::max(x1, p.x());
+        y0 = std::min(y0, p.y());
+        y1 = std::max(y1, p.y());
       }
       const double margin = 0.3 * std::max(x1 - x0, y1 - y0);
       const cv::Rect box = cv::Rect(cv::Point(static_cast<int>(x0 - margin), static_cast<int>(y0 - margin)),
                                     cv::Point(static_cast<int>(x1 + margin) + 1, static_cast<int>(y1 + margin) + 1)) &
                            cv::Rect(0, 0, image.cols, image.rows);
       bool ok = false;
-      for (const DecodedQr& qr : DecodeQrCodes(image(box).clone()))
-        ok = ok || qr.text == payload_of[seen["id"].get<std::string>()];
-      if (seen["kind"] == "ground") {
+      for (const DecodedQr& qr : DecodeQrCodes(image(box).clone())) ok = ok || qr.text == marker_of.at(seen.id).payload;
+      if (seen.ground) {
         ++ground_eligible;
         ground_decoded += ok ? 1 : 0;
       } else {

@@ -21,6 +21,7 @@
 #include "core/json_io.h"
 #include "core/marker_geometry.h"
 #include "core/pose.h"
+#include "core/run_folder.h"
 #include "renderer/ground_truth.h"
 #include "renderer/memory_frame_source.h"
 #include "renderer/render_pipeline.h"
@@ -138,56 +139,60 @@ TEST_F(RunFolderTest, GroundTruthFilesAgreeWithEachOther) {
   }
   EXPECT_GT(fs::file_size(out / "video.mp4"), 0u);
 
-  // Everything below is read back from the files alone.
-  const CameraModel camera = ReadCameraYaml(out / "camera.yaml");
+  // Everything below is read back from the files alone, through core/run_folder.h's reader.
+  const RunFolder run(out);
+  const CameraModel camera = run.ReadCamera();
   EXPECT_NE(camera.distortion[0], 0.0);
-  const std::vector<TumPose> poses = ReadTumFile(out / "groundtruth.txt");
+  const std::vector<TumPose> poses = run.ReadTruthTrajectory();
   ASSERT_EQ(poses.size(), 8u);
-  const Json markers = ReadJsonFile(out / "markers.json");
-  std::map<std::string, Json> by_id;
-  for (const Json& m : markers["markers"]) by_id[m["id"].get<std::string>()] = m;
+  const std::vector<MarkerRecord> markers = run.ReadMarkers();
+  std::map<std::string, const MarkerRecord*> by_id;
+  for (const MarkerRecord& m : markers) by_id[m.id] = &m;
   ASSERT_EQ(by_id.size(), 3u);
-  EXPECT_EQ(by_id["G0"]["kind"], "ground");
-  EXPECT_EQ(by_id["G0"]["payload"], "YS1:G:0:+0:+0:+0:0:200");
+  EXPECT_TRUE(by_id["G0"]->ground);
+  EXPECT_EQ(by_id["G0"]->payload, "YS1:G:0:+0:+0:+0:0:200");
+  const std::vector<FrameRecord> records = run.ReadFrameRecords();
 
-  std::ifstream lines(out / "frames.jsonl");
-  std::string line;
+  // The reader loses nothing: writing what it read gives the renderer's bytes again.
+  EXPECT_EQ(DumpJson(MarkersFileJson(markers)), Slurp(out / "markers.json"));
+  std::string jsonl;
+  for (const FrameRecord& record : records) jsonl += DumpJson(FrameRecordJson(record), -1);
+  EXPECT_EQ(jsonl, Slurp(out / "frames.jsonl"));
+
   int frame = 0, checked = 0, pnp_checked = 0;
-  while (std::getline(lines, line)) {
-    const Json record = Json::parse(line);
-    EXPECT_EQ(record["frame"], frame);
-    EXPECT_DOUBLE_EQ(record["timestamp"].get<double>(), frame / 25.0);
+  for (const FrameRecord& record : records) {
+    EXPECT_EQ(record.frame, frame);
+    EXPECT_DOUBLE_EQ(record.timestamp_s, frame / 25.0);
     EXPECT_DOUBLE_EQ(poses[frame].timestamp_s, frame / 25.0);
     const Pose T_camera_world = poses[frame].T_world_camera.inverse();
-    const cv::Mat mask = cv::imread((out / "masks" / IndexedFileName(frame, ".png")).string(), cv::IMREAD_UNCHANGED);
+    const cv::Mat mask = cv::imread(run.paths().mask(frame).string(), cv::IMREAD_UNCHANGED);
     ASSERT_EQ(mask.type(), CV_16UC1);
-    EXPECT_GE(record["markers"].size(), 3u) << "all three markers are in view in every frame";
-    for (const Json& seen : record["markers"]) {
-      const Json& marker = by_id.at(seen["id"].get<std::string>());
-      for (const char* key : {"quad", "datazone"}) {
-        for (int k = 0; k < 4; ++k) {
-          const Eigen::Vector3d world(marker[key][k][0].get<double>(), marker[key][k][1].get<double>(),
-                                      marker[key][k][2].get<double>());
-          const Eigen::Vector2d pixel = camera.Project(T_camera_world * world);
-          EXPECT_NEAR(seen[key][k][0].get<double>(), pixel.x(), 1e-6);
-          EXPECT_NEAR(seen[key][k][1].get<double>(), pixel.y(), 1e-6);
-          ++checked;
-        }
+    EXPECT_GE(record.markers.size(), 3u) << "all three markers are in view in every frame";
+    for (const FrameMarkerRecord& seen : record.markers) {
+      const MarkerRecord& marker = *by_id.at(seen.id);
+      for (int k = 0; k < 4; ++k) {
+        const Eigen::Vector2d quad = camera.Project(T_camera_world * marker.quad_world[k]);
+        const Eigen::Vector2d datazone = camera.Project(T_camera_world * marker.datazone_world[k]);
+        EXPECT_NEAR(seen.quad[k].x(), quad.x(), 1e-6);
+        EXPECT_NEAR(seen.quad[k].y(), quad.y(), 1e-6);
+        EXPECT_NEAR(seen.datazone[k].x(), datazone.x(), 1e-6);
+        EXPECT_NEAR(seen.datazone[k].y(), datazone.y(), 1e-6);
+        checked += 2;
       }
       // The mask agrees: the centre pixel carries the marker's mask_id (none overlap here).
-      const int cx = static_cast<int>(std::lround(seen["centre"][0].get<double>()));
-      const int cy = static_cast<int>(std::lround(seen["centre"][1].get<double>()));
-      EXPECT_EQ(mask.at<uint16_t>(cy, cx), marker["mask_id"].get<int>());
-      EXPECT_GT(seen["visible_fraction"].get<double>(), 0.7);
-      EXPECT_LE(seen["visible_fraction"].get<double>(), 1.0);
+      const int cx = static_cast<int>(std::lround(seen.centre.x()));
+      const int cy = static_cast<int>(std::lround(seen.centre.y()));
+      EXPECT_EQ(mask.at<uint16_t>(cy, cx), marker.mask_id);
+      EXPECT_EQ(seen.mask_id, marker.mask_id);
+      ASSERT_TRUE(seen.visible_fraction.has_value());
+      EXPECT_GT(*seen.visible_fraction, 0.7);
+      EXPECT_LE(*seen.visible_fraction, 1.0);
 
       // IPPE_SQUARE on the ground-truth quad recovers the TUM pose.
-      const double side = marker["side"].get<double>();
       std::vector<cv::Point3d> object;
-      for (const auto& p : QuadCornersInMarker(side)) object.emplace_back(p.x(), p.y(), p.z());
+      for (const auto& p : QuadCornersInMarker(marker.side_m)) object.emplace_back(p.x(), p.y(), p.z());
       std::vector<cv::Point2d> image;
-      for (int k = 0; k < 4; ++k)
-        image.emplace_back(seen["quad"][k][0].get<double>(), seen["quad"][k][1].get<double>());
+      for (int k = 0; k < 4; ++k) image.emplace_back(seen.quad[k].x(), seen.quad[k].y());
       const cv::Mat K = (cv::Mat_<double>(3, 3) << camera.fx, 0, camera.cx, 0, camera.fy, camera.cy, 0, 0, 1);
       cv::Mat D(1, 5, CV_64F);
       for (int k = 0; k < 5; ++k) D.at<double>(k) = camera.distortion[k];
@@ -198,8 +203,7 @@ TEST_F(RunFolderTest, GroundTruthFilesAgreeWithEachOther) {
       for (int a = 0; a < 3; ++a)
         for (int b = 0; b < 3; ++b) R(a, b) = r.at<double>(a, b);
       const Eigen::Vector3d t(tvec.at<double>(0), tvec.at<double>(1), tvec.at<double>(2));
-      const Pose T_world_marker = PoseFromJson(marker["T_world_marker"], "T_world_marker");
-      const Eigen::Vector3d drone = T_world_marker * (-R.transpose() * t);
+      const Eigen::Vector3d drone = marker.T_world_marker * (-R.transpose() * t);
       EXPECT_LT((drone - poses[frame].T_world_camera.translation()).norm(), 1e-3);
       ++pnp_checked;
     }
@@ -244,7 +248,7 @@ TEST_F(RunFolderTest, FramesKeepsTheFirstN) {
   options.frames = 3;
   options.quiet = true;
   RenderRun(MakeScene(), kFactory, options);
-  EXPECT_EQ(ReadTumFile(dir_ / "short" / "groundtruth.txt").size(), 3u);
+  EXPECT_EQ(RunFolder(dir_ / "short").ReadTruthTrajectory().size(), 3u);
   EXPECT_FALSE(fs::exists(dir_ / "short" / "frames" / "000003.png"));
   EXPECT_FALSE(fs::exists(dir_ / "short" / "video.mp4"));
 }
