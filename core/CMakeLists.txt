@@ -8,6 +8,7 @@ add_library(yardstick_core
   image_list.cc
   json_io.cc
   marker_geometry.cc
+  parallel_for.cc
   payload.cc
   pose.cc
   progress.cc
@@ -27,4 +28,4 @@ target_include_directories(yardstick_core PUBLIC
 target_compile_definitions(yardstick_core PRIVATE ZX_USE_UTF8)
 target_link_libraries(yardstick_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json opencv_core yaml-cpp
-  PRIVATE opencv_imgproc opencv_imgcodecs opencv_calib3d PkgConfig::QRENCODE PkgConfig::LIBDEFLATE ZXing::ZXing OpenImageIO::OpenImageIO)
+  PRIVATE opencv_imgproc opencv_imgcodecs opencv_calib3d PkgConfig::QRENCODE PkgConfig::LIBDEFLATE ZXing::ZXing OpenImageIO::OpenImageIO TBB::tbb)

@@ -16,4 +16,4 @@ add_library(yardstick_detector
 add_library(yardstick::detector ALIAS yardstick_detector)
 target_link_libraries(yardstick_detector
   PUBLIC yardstick::core opencv_core
-  PRIVATE opencv_imgproc opencv_imgcodecs opencv_calib3d opencv_videoio opencv_dnn TBB::tbb)
+  PRIVATE opencv_imgproc opencv_imgcodecs opencv_calib3d opencv_videoio opencv_dnn)

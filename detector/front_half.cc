@@ -1,11 +1,9 @@
 #include "detector/front_half.h"
 
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
+#include "core/parallel_for.h"
 #include "core/progress.h"
 #include "detector/code_reader.h"
 #include "detector/quad_fit.h"
@@ -39,8 +37,8 @@ std::vector<FrameDetections> RunFrontHalf(FrameSource& source, const Segmenter& 
                                           const FrontHalfOptions& options) {
   options.Check();
   std::vector<FrameDetections> all;
-  tbb::task_arena arena(options.jobs > 0 ? options.jobs : tbb::task_arena::automatic);
-  const int batch_size = 2 * arena.max_concurrency();
+  const ParallelOptions parallel{.num_threads = options.jobs, .min_items_per_thread = 1};
+  const int batch_size = 2 * ThreadCount(options.jobs);
   Progress progress("detect", source.frame_count().value_or(0), options.quiet);
   bool more = true;
   while (more) {
@@ -54,11 +52,9 @@ std::vector<FrameDetections> RunFrontHalf(FrameSource& source, const Segmenter& 
       batch.push_back(std::move(frame));
     }
     std::vector<FrameDetections> results(batch.size());
-    arena.execute([&] {
-      tbb::parallel_for(size_t{0}, batch.size(), [&](size_t i) {
-        results[i] = DetectCodes(batch[i], segmenter);
-        progress.Advance();
-      });
+    ParallelFor(batch.size(), parallel, [&](size_t i) {
+      results[i] = DetectCodes(batch[i], segmenter);
+      progress.Advance();
     });
     for (auto& r : results) all.push_back(std::move(r));
   }

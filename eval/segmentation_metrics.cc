@@ -1,19 +1,16 @@
 #include "eval/segmentation_metrics.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cstdio>
-#include <exception>
 #include <map>
-#include <mutex>
 #include <stdexcept>
-#include <thread>
 #include <unordered_map>
 
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/coco.h"
 #include "core/error.h"
+#include "core/parallel_for.h"
 #include "core/progress.h"
 #include "core/run_folder.h"
 #include "detector/front_half.h"
@@ -249,31 +246,12 @@ ImageSegmentation EvaluateItem(const Item& item, const Segmenter& segmenter) {
 std::vector<ImageSegmentation> EvaluateItems(const std::vector<Item>& items, const Segmenter& segmenter,
                                              const SegmentationEvalOptions& options) {
   std::vector<ImageSegmentation> results(items.size());
-  int threads = options.jobs > 0 ? options.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::max(1, std::min<int>(threads, static_cast<int>(items.size())));
   Progress progress("segment", static_cast<int64_t>(items.size()), options.quiet);
-  std::atomic<size_t> next{0};
-  std::atomic<bool> failed{false};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  auto work = [&] {
-    for (size_t i = next++; i < items.size() && !failed; i = next++) {
-      try {
-        results[i] = EvaluateItem(items[i], segmenter);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
-        failed = true;
-      }
-      progress.Advance();
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& thread : pool) thread.join();
+  ParallelFor(items.size(), ParallelOptions{.num_threads = options.jobs, .min_items_per_thread = 1}, [&](size_t i) {
+    results[i] = EvaluateItem(items[i], segmenter);
+    progress.Advance();
+  });
   progress.Finish();
-  if (error) std::rethrow_exception(error);
   return results;
 }
 

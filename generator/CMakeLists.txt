@@ -12,4 +12,4 @@ add_library(yardstick_generator
 add_library(yardstick::generator ALIAS yardstick_generator)
 target_link_libraries(yardstick_generator
   PUBLIC yardstick::core opencv_core
-  PRIVATE opencv_imgproc opencv_imgcodecs TBB::tbb OpenImageIO::OpenImageIO)
+  PRIVATE opencv_imgproc opencv_imgcodecs OpenImageIO::OpenImageIO)

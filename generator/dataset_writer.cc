@@ -1,9 +1,5 @@
 #include "generator/dataset_writer.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -17,6 +13,7 @@
 #include "core/error.h"
 #include "core/image_io.h"
 #include "core/json_io.h"
+#include "core/parallel_for.h"
 #include "core/progress.h"
 #include "core/rng.h"
 #include "generator/background_library.h"
@@ -82,7 +79,7 @@ DatasetSummary GenerateDataset(const DatasetOptions& options) {
   // Our own parallel loop owns the cores: OpenCV's inner threads would only oversubscribe.
   const int previous_cv_threads = cv::getNumThreads();
   cv::setNumThreads(1);
-  tbb::task_arena arena(options.jobs > 0 ? options.jobs : tbb::task_arena::automatic);
+  const ParallelOptions parallel{.num_threads = options.jobs, .min_items_per_thread = 1};
   try {
     for (size_t split = 0; split < kSplitNames.size(); ++split) {
       const int count = options.split_counts[split];
@@ -90,33 +87,30 @@ DatasetSummary GenerateDataset(const DatasetOptions& options) {
       fs::create_directories(split_dir / "images");
       fs::create_directories(split_dir / "masks");
       std::vector<CocoImage> images(static_cast<size_t>(count));
-      arena.execute([&] {
-        tbb::parallel_for(tbb::blocked_range<int>(0, count, 1), [&](const tbb::blocked_range<int>& range) {
-          StageTimes times;
-          double png_ms = 0.0;
-          for (int i = range.begin(); i != range.end(); ++i) {
-            Rng rng = MakeItemRng(options.seed, kSplitNames[split], static_cast<uint64_t>(i));
-            TrainingSample sample = GenerateTrainingSample(rng, options.generator, *backgrounds, &times, &payloads);
-            const auto png_start = std::chrono::steady_clock::now();
-            WriteBytes(split_dir / "images" / IndexedName(i, ".png"), EncodePng(sample.image));
-            WriteBytes(split_dir / "masks" / IndexedName(i, ".png"), EncodePng(sample.mask));
-            png_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - png_start).count();
-            CocoImage& image = images[static_cast<size_t>(i)];
-            image.file_name = IndexedName(i, ".png");
-            image.width = sample.image.cols;
-            image.height = sample.image.rows;
-            image.codes = std::move(sample.codes);
-            progress.Advance();
-          }
-          std::lock_guard lock(times_mutex);
-          summary.stage_times.background_ms += times.background_ms;
-          summary.stage_times.negatives_ms += times.negatives_ms;
-          summary.stage_times.encode_symbol_ms += times.encode_symbol_ms;
-          summary.stage_times.warp_ms += times.warp_ms;
-          summary.stage_times.composite_ms += times.composite_ms;
-          summary.stage_times.photometric_ms += times.photometric_ms;
-          summary.png_ms += png_ms;
-        });
+      ParallelFor(images.size(), parallel, [&](size_t item) {
+        const int i = static_cast<int>(item);
+        StageTimes times;
+        Rng rng = MakeItemRng(options.seed, kSplitNames[split], static_cast<uint64_t>(i));
+        TrainingSample sample = GenerateTrainingSample(rng, options.generator, *backgrounds, &times, &payloads);
+        const auto png_start = std::chrono::steady_clock::now();
+        WriteBytes(split_dir / "images" / IndexedName(i, ".png"), EncodePng(sample.image));
+        WriteBytes(split_dir / "masks" / IndexedName(i, ".png"), EncodePng(sample.mask));
+        const double png_ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - png_start).count();
+        CocoImage& image = images[item];
+        image.file_name = IndexedName(i, ".png");
+        image.width = sample.image.cols;
+        image.height = sample.image.rows;
+        image.codes = std::move(sample.codes);
+        progress.Advance();
+        std::lock_guard lock(times_mutex);
+        summary.stage_times.background_ms += times.background_ms;
+        summary.stage_times.negatives_ms += times.negatives_ms;
+        summary.stage_times.encode_symbol_ms += times.encode_symbol_ms;
+        summary.stage_times.warp_ms += times.warp_ms;
+        summary.stage_times.composite_ms += times.composite_ms;
+        summary.stage_times.photometric_ms += times.photometric_ms;
+        summary.png_ms += png_ms;
       });
       summary.images[split] = count;
       for (const CocoImage& image : images) summary.codes[split] += static_cast<int>(image.codes.size());

@@ -36,5 +36,5 @@ if(TARGET yardstick::sensor)
   add_library(yardstick::render_pipeline ALIAS yardstick_render_pipeline)
   target_link_libraries(yardstick_render_pipeline
     PUBLIC yardstick::renderer yardstick::sensor yardstick::core opencv_core
-    PRIVATE opencv_imgproc TBB::tbb)
+    PRIVATE opencv_imgproc)
 endif()

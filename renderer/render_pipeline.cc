@@ -1,17 +1,12 @@
 #include "renderer/render_pipeline.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <future>
-#include <thread>
 
 #include "core/error.h"
+#include "core/parallel_for.h"
 #include "core/progress.h"
 #include "yardstick/version.h"
 
@@ -75,7 +70,7 @@ RenderRunSummary RenderRun(const Scene& scene, const RendererFactory& factory, c
     throw InputError("--jobs = " + std::to_string(options.jobs) + ": must be 0 (all cores) or more");
   const auto start = std::chrono::steady_clock::now();
   const int frames = options.frames > 0 ? std::min(options.frames, scene.frame_count) : scene.frame_count;
-  const int jobs = options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
+  const int jobs = ThreadCount(options.jobs);
   const FramePipeline pipeline(scene);
   RunFolderWriter writer(scene, options.folder);
 
@@ -148,27 +143,20 @@ RenderRunSummary RenderRun(const Scene& scene, const RendererFactory& factory, c
   } else {
     // Each worker thread owns a backend (OSMesa contexts are per thread); frames are written
     // in order after each chunk, so the output does not depend on the thread count.
-    tbb::enumerable_thread_specific<std::unique_ptr<FrameRenderer>> renderers;
-    tbb::task_arena arena(jobs);
+    PerThread<FrameRenderer> renderers([&] { return factory(scene); });
+    const ParallelOptions parallel{.num_threads = jobs, .min_items_per_thread = 1};
     const int chunk = 2 * jobs;
     std::vector<Done> batch;
     for (int first = 0; first < frames; first += chunk) {
       const int last = std::min(frames, first + chunk);
       batch.assign(static_cast<size_t>(last - first), Done{});
-      arena.execute([&] {
-        tbb::parallel_for(tbb::blocked_range<int>(first, last, 1), [&](const tbb::blocked_range<int>& range) {
-          std::unique_ptr<FrameRenderer>& renderer = renderers.local();
-          if (!renderer) renderer = factory(scene);
-          for (int i = range.begin(); i != range.end(); ++i) work(*renderer, i, &batch[static_cast<size_t>(i - first)]);
-        });
-      });
+      ParallelFor(batch.size(), parallel,
+                  [&](size_t k) { work(renderers.Local(), first + static_cast<int>(k), &batch[k]); });
       for (Done& done : batch) append(done);
     }
-    // Release each backend on the thread that made it.
-    arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<int>(0, jobs, 1),
-                        [&](const tbb::blocked_range<int>&) { renderers.local().reset(); });
-    });
+    // Release each backend on the thread that made it (those this pass misses go with
+    // `renderers`, as before).
+    ParallelFor(static_cast<size_t>(jobs), parallel, [&](size_t) { renderers.ReleaseLocal(); });
   }
   progress.Finish();
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -1,14 +1,12 @@
 // Front half (frames -> detections) throughput on in-memory frames: segment, fit quads,
 // decode, keypoints. Reading PNGs from disk is timed apart.
 // Usage: front_half_bench RUN_DIR [FRAMES] [JOBS] [SEGMENTER]
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 
+#include "core/parallel_for.h"
 #include "detector/frame_sources.h"
 #include "detector/front_half.h"
 #include "detector/segmenter.h"
@@ -34,12 +32,10 @@ int main(int argc, char** argv) {
   const double read_s = seconds(read_start, now());
   const std::unique_ptr<Segmenter> segmenter = MakeSegmenter(spec, run);
 
-  tbb::task_arena arena(jobs);
   std::vector<FrameDetections> detections(frames.size());
   const auto start = now();
-  arena.execute([&] {
-    tbb::parallel_for(size_t{0}, frames.size(), [&](size_t i) { detections[i] = DetectCodes(frames[i], *segmenter); });
-  });
+  ParallelFor(frames.size(), ParallelOptions{.num_threads = jobs, .min_items_per_thread = 1},
+              [&](size_t i) { detections[i] = DetectCodes(frames[i], *segmenter); });
   const double detect_s = seconds(start, now());
   size_t codes = 0;
   for (const auto& d : detections) codes += d.codes.size();

@@ -1,12 +1,10 @@
 #include "estimator/position/triangulation.h"
 
-#include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <string>
-#include <thread>
 
 #include "core/error.h"
+#include "core/parallel_for.h"
 
 namespace yardstick {
 
@@ -145,23 +143,12 @@ TriangulationResult TriangulateRays(const std::vector<Ray>& rays, const Triangul
   const std::vector<int> starts = RowBlocks(n);
   const int blocks = static_cast<int>(starts.size()) - 1;
   std::vector<PartialSum> partial(blocks);
-  int threads = options.num_threads > 0 ? options.num_threads : static_cast<int>(std::thread::hardware_concurrency());
-  threads = std::clamp(threads, 1, std::max(1, blocks));
-  std::atomic<int> next{0};
-  auto work = [&] {
-    for (int b = next.fetch_add(1); b < blocks; b = next.fetch_add(1)) {
-      partial[b] = SumRows(r, starts[b], starts[b + 1], options.weighted, min_sin2, min_base2);
-    }
-  };
-  if (threads == 1) {
-    work();
-  } else {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t) pool.emplace_back(work);
-    for (std::thread& t : pool) t.join();
-  }
+  // A block is 2^18 pairs, worth a thread of its own.
+  ParallelFor(
+      partial.size(), ParallelOptions{.num_threads = options.num_threads, .min_items_per_thread = 1},
+      [&](size_t b) { partial[b] = SumRows(r, starts[b], starts[b + 1], options.weighted, min_sin2, min_base2); });
   PartialSum total;
-  for (const PartialSum& p : partial) {  // fixed order: the bytes do not depend on `threads`
+  for (const PartialSum& p : partial) {  // fixed order: the bytes do not depend on the thread count
     total.w += p.w;
     total.x += p.x;
     total.y += p.y;

@@ -26,7 +26,7 @@ struct TriangulationOptions {
   double min_sin_angle = 1e-9;
   // Drone positions closer than this (metres) are the same position; 0 = exactly equal only.
   double min_baseline_m = 0.0;
-  // Worker threads for the O(n^2) pair loop; 0 = std::thread::hardware_concurrency(). The
+  // Worker threads for the O(n^2) pair loop; 0 = all cores (core/parallel_for.h). The
   // result is byte-identical for every value (fixed blocks, reduced in a fixed order).
   int num_threads = 0;
   // Throws InputError naming the bad field.

@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
+#include "core/parallel_for.h"
 #include "core/rng.h"
 
 namespace yardstick {
@@ -62,16 +63,16 @@ SensorModel::SensorModel(const SensorSpec& spec, const CameraModel& camera, uint
     map.ideal_size = cv::Size(ideal.width, ideal.height);
     map.x.create(camera_.height, camera_.width, CV_32FC1);
     map.y.create(camera_.height, camera_.width, CV_32FC1);
-    cv::parallel_for_(cv::Range(0, camera_.height), [&](const cv::Range& rows) {
-      for (int v = rows.start; v < rows.end; ++v) {
-        float* mx = map.x.ptr<float>(v);
-        float* my = map.y.ptr<float>(v);
-        for (int u = 0; u < camera_.width; ++u) {
-          const Eigen::Vector2d n =
-              camera_.Undistort(Eigen::Vector2d((u - camera_.cx) / camera_.fx, (v - camera_.cy) / camera_.fy));
-          mx[u] = static_cast<float>(ideal.fx * n.x() + ideal.cx);
-          my[u] = static_cast<float>(ideal.fy * n.y() + ideal.cy);
-        }
+    // Each row its own slot: the map does not depend on the thread count.
+    ParallelFor(static_cast<size_t>(camera_.height), 0, [&](size_t row) {
+      const int v = static_cast<int>(row);
+      float* mx = map.x.ptr<float>(v);
+      float* my = map.y.ptr<float>(v);
+      for (int u = 0; u < camera_.width; ++u) {
+        const Eigen::Vector2d n =
+            camera_.Undistort(Eigen::Vector2d((u - camera_.cx) / camera_.fx, (v - camera_.cy) / camera_.fy));
+        mx[u] = static_cast<float>(ideal.fx * n.x() + ideal.cx);
+        my[u] = static_cast<float>(ideal.fy * n.y() + ideal.cy);
       }
     });
     return map;

@@ -19,6 +19,14 @@ if(TARGET yardstick::renderer_gl)
   add_dependencies(estimate_cli_test yardstick)
 endif()
 
+# A throw inside a parallel loop reaches the CLI with its type: exit 2 for bad input, 3 otherwise.
+if(TARGET yardstick::renderer_gl)
+  yardstick_add_test(worker_errors_cli_test
+    SOURCES worker_errors_cli_test.cc
+    LIBS yardstick::core)
+  add_dependencies(worker_errors_cli_test yardstick)
+endif()
+
 if(TARGET yardstick::renderer_gl)
   yardstick_add_test(sweep_cli_test
     SOURCES sweep_cli_test.cc
