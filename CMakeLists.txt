@@ -13,7 +13,7 @@ option(YARDSTICK_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(YARDSTICK_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(YARDSTICK_BUILD_RENDERER "Build the renderer (OSMesa) and `yardstick render`" ON)
 # `yardstick train` runs train/train.py with Debian's python3-torch; inference (`--segmenter
-# model:`) needs only OpenCV's dnn module and is built either way (docs/segmentation.md).
+# model:`) needs only OpenCV's dnn module and is built either way (docs/design/segmentation.md).
 option(YARDSTICK_BUILD_TRAINING "Build `yardstick train` (needs /usr/bin/python3 with torch) and its tests" ON)
 if(YARDSTICK_BUILD_TRAINING)
   set(YARDSTICK_PYTHON /usr/bin/python3 CACHE FILEPATH "Python interpreter with torch, numpy and PIL for yardstick train")
@@ -29,6 +29,9 @@ if(YARDSTICK_BUILD_TRAINING)
 endif()
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# __FILE__ (CV_Assert, ...) relative to the source tree: the binary carries no absolute source
+# path, so an installed copy is relocatable (tests/app/install_cli_test.cc checks it).
+add_compile_options(-ffile-prefix-map=${PROJECT_SOURCE_DIR}/=)
 
 # Only the OpenCV components a target needs: ${OpenCV_LIBS} would pull in highgui and libGL,
 # and libGL loaded before OSMesa breaks OSMesa.
@@ -50,11 +53,23 @@ add_subdirectory(core)
 add_subdirectory(generator)
 add_subdirectory(detector)
 add_subdirectory(estimator)
-add_subdirectory(eval)
 if(YARDSTICK_BUILD_RENDERER)
   add_subdirectory(renderer)
 endif()
+add_subdirectory(eval)
+add_subdirectory(train)
 add_subdirectory(app)
+
+# What ships beside the binary (core/data_dir.h): in the build tree as links to the sources, so
+# build/yardstick finds them from any working folder; installed under PREFIX/share/yardstick.
+set(yardstick_data_folders scenes models train sweeps)
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/yardstick)
+foreach(folder ${yardstick_data_folders})
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${folder} ${CMAKE_BINARY_DIR}/share/yardstick/${folder} SYMBOLIC)
+  install(DIRECTORY ${folder}/ DESTINATION share/yardstick/${folder}
+    PATTERN "__pycache__" EXCLUDE PATTERN "*.pyc" EXCLUDE)
+endforeach()
+install(TARGETS yardstick RUNTIME DESTINATION bin)
 
 # Synthetic inputs shared by the tests and the benchmarks.
 if(YARDSTICK_BUILD_TESTS OR YARDSTICK_BUILD_BENCH)

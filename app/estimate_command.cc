@@ -1,7 +1,6 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -23,28 +22,19 @@ namespace yardstick {
 namespace {
 
 struct EstimateFlags {
-  std::string run, video, images, camera, from_detections;
-  std::string out, detections_out;
-  std::string segmenter = "classical";
-  std::string keypoints = "datazone";
-  std::string pnp = "ippe";
-  std::string method = "paper", position;
-  bool no_dbscan = false, no_correction = false, quiet = false;
+  std::string run, video, images, camera, from_detections, out, detections_out, site_map;
+  std::string segmenter = "classical", keypoints = "datazone", pnp = "ippe", method = "paper", position;
+  bool no_dbscan = false, no_correction = false, quiet = false, keypoints_given = false;
   bool disambiguate = false, refine_pose = false, fuse_code_pose = false, consensus = false, all_references = false;
-  std::string site_map;
-  double inventory_side_m = 0.2;
-  double fps = 30.0;
+  double inventory_side_m = 0.2, fps = 30.0;
   int jobs = 0;
-  bool keypoints_given = false;
   EstimatorOptions options;
 };
 
 int RunEstimate(EstimateFlags& flags) {
-  const int sources =
-      !flags.run.empty() + !flags.video.empty() + !flags.images.empty() + !flags.from_detections.empty();
-  if (sources != 1) throw InputError("give exactly one of --run, --video, --images, --from-detections");
-  if ((!flags.video.empty() || !flags.images.empty()) && flags.camera.empty()) {
-    throw InputError("--video and --images need --camera camera.yaml");
+  const bool from_frames = !flags.run.empty() || !flags.video.empty() || !flags.images.empty();
+  if (from_frames == !flags.from_detections.empty()) {
+    throw InputError("give exactly one of --run, --video, --images, --from-detections");
   }
   EstimatorOptions& options = flags.options;
   options.keypoints = ParseKeypointSet(flags.keypoints);
@@ -74,38 +64,23 @@ int RunEstimate(EstimateFlags& flags) {
     header = std::move(file.header);
     frames = std::move(file.frames);
   } else {
-    std::unique_ptr<FrameSource> source;
-    if (!flags.run.empty()) {
-      source = OpenRunFolderFrames(flags.run);
-    } else if (!flags.video.empty()) {
-      source = OpenVideoFrames(flags.video, flags.camera);
-    } else {
-      source = OpenImageFolderFrames(flags.images, flags.camera, flags.fps);
-    }
+    const std::unique_ptr<FrameSource> source =
+        OpenFrames({flags.run, flags.video, flags.images, flags.camera, flags.fps});
     const std::unique_ptr<Segmenter> segmenter = MakeSegmenter(flags.segmenter, flags.run);
-    header.camera = source->camera();
-    header.source = source->description();
-    header.segmenter = segmenter->name();
     FrontHalfOptions front;
     front.jobs = flags.jobs;
     front.quiet = flags.quiet;
-    const auto start = std::chrono::steady_clock::now();
-    frames = RunFrontHalf(*source, *segmenter, front);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    front_timings = {{"front_half_ms", seconds * 1000.0},
-                     {"front_half_frames_per_second", frames.size() / std::max(seconds, 1e-9)}};
+    DetectionPass pass = DetectAll(*source, *segmenter, front);
+    header = std::move(pass.header);
+    frames = std::move(pass.frames);
+    front_timings = {{"front_half_ms", pass.seconds * 1000.0},
+                     {"front_half_frames_per_second", frames.size() / std::max(pass.seconds, 1e-9)}};
     if (!flags.detections_out.empty()) WriteDetectionsFile(flags.detections_out, header, frames);
   }
   const EstimateResult result = EstimatePositions(header, frames, options);
   WriteEstimateJson(flags.out, header, options, result, front_timings);
 
-  int located = 0;
-  for (const InventoryEstimate& code : result.inventory) located += code.status == InventoryStatus::kOk;
-  std::printf("%zu frames (%d with a drone pose), %zu inventory codes, %d located -> %s\n", frames.size(),
-              result.frames_with_pose, result.inventory.size(), located, flags.out.c_str());
-  if (result.payloads_outside_schema > 0) {
-    std::printf("%d decoded payloads were outside the YS1 schema and ignored\n", result.payloads_outside_schema);
-  }
+  std::puts(EstimateSummary(result, frames.size(), flags.out).c_str());
   return kExitOk;
 }
 
@@ -142,7 +117,7 @@ void RegisterEstimateCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("--method", flags->method,
                   "paper (the defaults) | best (patterns, disambiguation, Ceres pose refinement, reprojection "
                   "position with covariance, the code's own pose, consensus, every reference code: "
-                  "docs/best-estimator.md); single "
+                  "docs/design/best-estimator.md); single "
                   "flags below add to it")
       ->default_str("paper");
   cmd->add_option("--position", flags->position,
@@ -157,8 +132,9 @@ void RegisterEstimateCommand(CLI::App& app, CommandAction& action) {
                 "Drop frames whose centre residual is an outlier at the --position reprojection solution, solve again");
   cmd->add_flag("--all-references", flags->all_references,
                 "Solve each frame's pose from every decoded ground code at once, not only the largest");
-  cmd->add_option("--site-map", flags->site_map,
-                  "JSON of reference codes' full world poses by id (codes on walls or racks; docs/best-estimator.md)");
+  cmd->add_option(
+      "--site-map", flags->site_map,
+      "JSON of reference codes' full world poses by id (codes on walls or racks; docs/design/best-estimator.md)");
   cmd->add_option("--inventory-side", flags->inventory_side_m,
                   "Symbol side of the inventory codes, metres (for --fuse-code-pose)")
       ->capture_default_str();

@@ -2,24 +2,15 @@
 
 #include <cstdio>
 #include <memory>
-#include <sstream>
 
 #include "app/command.h"
 #include "core/atomic_write.h"
 #include "core/error.h"
-#include "core/json_io.h"
-#include "core/pose.h"
-#include "core/run_folder.h"
-#include "detector/frame_sources.h"
-#include "detector/front_half.h"
 #include "detector/segmenter.h"
 #include "estimator/detections_io.h"
-#include "estimator/estimate_io.h"
-#include "eval/ablation.h"
-#include "eval/report_plots.h"
+#include "eval/report_files.h"
 #include "eval/run_truth.h"
 #include "eval/score.h"
-#include "eval/segmentation_metrics.h"
 
 namespace yardstick {
 namespace {
@@ -28,113 +19,45 @@ struct ScoreFlags {
   std::string run, estimate, out;
 };
 
-Json ScoreJson(const ScoreReport& report) {
-  Json codes = Json::array();
-  for (const CodeScore& code : report.codes) {
-    codes.push_back({{"marker", code.marker_id},
-                     {"payload", code.payload},
-                     {"status", code.status},
-                     {"error_m", code.error_m ? Json(*code.error_m) : Json(nullptr)}});
-  }
-  const ErrorStats& e = report.errors;
-  return {{"located", e.count},
-          {"codes", static_cast<int>(report.codes.size())},
-          {"error_m", {{"mean", e.mean}, {"sd", e.sd}, {"median", e.median}, {"p90", e.p90}, {"max", e.max}}},
-          {"unknown_payloads", report.unknown_payloads},
-          {"per_code", codes}};
-}
-
 int RunScore(const ScoreFlags& flags) {
   const std::vector<TruthMarker> truth = ReadRunTruth(flags.run);
   const std::vector<EstimatedPosition> estimate = ReadEstimatedPositions(flags.estimate);
   const ScoreReport report = ScoreEstimate(truth, estimate);
-  std::printf("%-8s %-32s %-18s %s\n", "marker", "payload", "status", "error (m)");
-  for (const CodeScore& code : report.codes) {
-    char error[32] = "-";
-    if (code.error_m) std::snprintf(error, sizeof(error), "%.4f", *code.error_m);
-    std::printf("%-8s %-32s %-18s %s\n", code.marker_id.c_str(), code.payload.c_str(), code.status.c_str(), error);
-  }
-  const ErrorStats& e = report.errors;
-  std::printf(
-      "located %d of %zu inventory codes: error mean %.4f m, SD %.4f m, median %.4f m, p90 %.4f m, max %.4f m\n",
-      e.count, report.codes.size(), e.mean, e.sd, e.median, e.p90, e.max);
-  if (report.unknown_payloads > 0)
-    std::printf("%d estimated payloads match no marker of the run\n", report.unknown_payloads);
-  if (!flags.out.empty()) WriteJsonAtomic(flags.out, ScoreJson(report));
+  std::fputs(ScoreTable(report).c_str(), stdout);
+  if (!flags.out.empty()) WriteJsonAtomic(flags.out, ScoreReportJson(report));
   return kExitOk;
 }
 
 struct AblationFlags {
   std::vector<std::string> runs;
-  std::string out;
-  std::string pnp = "epnp,ippe";
-  std::string segmenter = "classical";
+  std::string out, pnp = "epnp,ippe", segmenter = "classical";
   int jobs = 0;
   bool quiet = false, overwrite = false;
   AblationOptions options;
 };
 
-std::vector<PnpMethod> ParsePnpList(const std::string& text) {
-  std::vector<PnpMethod> list;
-  std::stringstream items(text);
-  std::string item;
-  while (std::getline(items, item, ',')) {
-    if (!item.empty()) list.push_back(ParsePnpMethod(item));
-  }
-  if (list.empty()) throw InputError("--pnp = '" + text + "': give a comma-separated list such as epnp,ippe");
-  return list;
-}
-
 int RunAblationCommand(AblationFlags& flags) {
-  flags.options.pnp = ParsePnpList(flags.pnp);
+  flags.options.pnp = ParsePnpMethodList(flags.pnp);
   flags.options.Check();
   CheckOutputDirectory(flags.out, flags.overwrite, "--out");
-  // Read and check every run before the long work starts.
-  std::vector<AblationRun> runs;
-  std::vector<std::unique_ptr<FrameSource>> sources;
-  for (const std::string& run_dir : flags.runs) {
-    AblationRun run;
-    run.run_dir = run_dir;
-    run.truth = ReadRunTruth(run_dir);
-    run.truth_trajectory = RunFolder(run_dir).ReadTruthTrajectoryIfAny();
-    sources.push_back(OpenRunFolderFrames(run_dir));
-    runs.push_back(std::move(run));
-  }
-  StagedDirectory staged(flags.out, flags.overwrite);
+  const std::vector<AblationRun> runs =
+      DetectAblationRuns({flags.runs.begin(), flags.runs.end()}, flags.segmenter, flags.jobs, flags.quiet);
+  std::vector<OutputFile> detections;
   for (size_t i = 0; i < runs.size(); ++i) {
-    // One detection pass per run; every variant and solver reuses it.
-    const std::unique_ptr<Segmenter> segmenter = MakeSegmenter(flags.segmenter, runs[i].run_dir);
-    runs[i].header.camera = sources[i]->camera();
-    runs[i].header.source = sources[i]->description();
-    runs[i].header.segmenter = segmenter->name();
-    FrontHalfOptions front;
-    front.jobs = flags.jobs;
-    front.quiet = flags.quiet;
-    runs[i].frames = RunFrontHalf(*sources[i], *segmenter, front);
-    WriteDetectionsFile(staged.staging() / ("detections_" + std::to_string(i) + ".jsonl"), runs[i].header,
-                        runs[i].frames);
+    detections.push_back(
+        {"detections_" + std::to_string(i) + ".jsonl", FormatDetections(runs[i].header, runs[i].frames)});
   }
-  const AblationReport report = RunAblationReport(runs, flags.options);
-  const std::string markdown = AblationMarkdown(report);
-  WriteFileAtomic(staged.staging() / "ablation.md", markdown);
-  WriteFileAtomic(staged.staging() / "ablation.csv", AblationCsv(report));
-  WriteJsonAtomic(staged.staging() / "ablation.json", AblationJson(report));
-  std::string plot_names;
-  for (const ReportPlot& plot : AblationPlots(report)) {
-    WriteFileAtomic(staged.staging() / plot.file_name,
-                    std::string_view(reinterpret_cast<const char*>(plot.png.data()), plot.png.size()));
-    plot_names += ", " + plot.file_name;
-  }
-  staged.Commit();
-  std::fputs(markdown.c_str(), stdout);
-  std::printf("\nreport: %s (ablation.md, ablation.csv, ablation.json%s, detections_*.jsonl)\n", flags.out.c_str(),
-              plot_names.c_str());
+  std::vector<OutputFile> files = AblationReportFiles(RunAblationReport(runs, flags.options));
+  const std::string names = FileNames(files);
+  files.insert(files.end(), detections.begin(), detections.end());
+  WriteFolderAtomic(flags.out, flags.overwrite, files);
+  std::fputs(files.front().bytes.c_str(), stdout);  // ablation.md
+  std::printf("\nreport: %s (%s, detections_*.jsonl)\n", flags.out.c_str(), names.c_str());
   return kExitOk;
 }
 
 struct SegmentationFlags {
-  std::string dataset, run, out;
-  std::string segmenter = "classical";
+  std::string dataset, run, out, segmenter = "classical";
   bool quiet = false, overwrite = false;
   SegmentationEvalOptions options;
 };
@@ -151,22 +74,12 @@ int RunSegmentationCommand(const SegmentationFlags& flags) {
   const std::string source = run ? flags.run : flags.dataset;
   // The oracle reads <folder>/masks/NNNNNN.png: a run's instance masks or a split's masks.
   const std::unique_ptr<Segmenter> segmenter = MakeSegmenter(flags.segmenter, source);
-  const std::vector<ImageSegmentation> images = run ? EvaluateRunSegmentation(flags.run, *segmenter, options)
-                                                    : EvaluateDatasetSegmentation(flags.dataset, *segmenter, options);
-  SegmentationReportInfo info;
-  info.source_kind = run ? "run" : "dataset";
-  info.source = source;
-  info.segmenter = segmenter->name();
-  info.stride = options.stride;
-  info.min_side_px = options.min_side_px;
-  const SegmentationSummary summary = Summarise(images);
-  const std::string markdown = SegmentationMarkdown(summary, info);
-  StagedDirectory staged(flags.out, flags.overwrite);
-  WriteFileAtomic(staged.staging() / "segmentation.md", markdown);
-  WriteJsonAtomic(staged.staging() / "segmentation.json", SegmentationJson(summary, info, images));
-  staged.Commit();
-  std::fputs(markdown.c_str(), stdout);
-  std::printf("\nreport: %s (segmentation.md, segmentation.json)\n", flags.out.c_str());
+  const SegmentationEvaluation evaluation = EvaluateSegmentation(run, source, *segmenter, options);
+  const std::vector<OutputFile> files =
+      SegmentationReportFiles(Summarise(evaluation.images), evaluation.info, evaluation.images);
+  WriteFolderAtomic(flags.out, flags.overwrite, files);
+  std::fputs(files.front().bytes.c_str(), stdout);  // segmentation.md
+  std::printf("\nreport: %s (%s)\n", flags.out.c_str(), FileNames(files).c_str());
   return kExitOk;
 }
 

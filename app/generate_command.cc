@@ -2,7 +2,6 @@
 
 #include <cstdio>
 #include <memory>
-#include <regex>
 
 #include "app/command.h"
 #include "core/error.h"
@@ -14,33 +13,9 @@ namespace {
 struct GenerateFlags {
   DatasetOptions options;
   int count = 0;
-  std::string split;
-  std::string codes_per_image = "2-5";
-  std::string out;
-  std::string backgrounds;
-  std::string payloads;
+  std::string split, codes_per_image = "2-5", out, backgrounds, payloads;
   CLI::Option* count_option = nullptr;
 };
-
-std::pair<int, int> ParseRange(const std::string& flag, const std::string& text) {
-  static const std::regex kRange(R"(^\s*(\d+)\s*(?:-\s*(\d+))?\s*$)");
-  std::smatch m;
-  if (!std::regex_match(text, m, kRange)) {
-    throw InputError(flag + " = '" + text + "': expected N or MIN-MAX, e.g. 2-5");
-  }
-  const int lo = std::stoi(m[1]);
-  const int hi = m[2].matched ? std::stoi(m[2]) : lo;
-  return {lo, hi};
-}
-
-std::array<int, 3> ParseSplit(const std::string& text) {
-  static const std::regex kSplit(R"(^\s*(-?\d+)\s*,\s*(-?\d+)\s*,\s*(-?\d+)\s*$)");
-  std::smatch m;
-  if (!std::regex_match(text, m, kSplit)) {
-    throw InputError("--split = '" + text + "': expected TRAIN,VAL,TEST image counts, e.g. 4000,1000,1000");
-  }
-  return {std::stoi(m[1]), std::stoi(m[2]), std::stoi(m[3])};
-}
 
 int RunGenerate(GenerateFlags& flags) {
   DatasetOptions& options = flags.options;
@@ -48,12 +23,12 @@ int RunGenerate(GenerateFlags& flags) {
   options.backgrounds = flags.backgrounds;
   options.payloads = flags.payloads;
   if (!flags.split.empty()) {
-    options.split_counts = ParseSplit(flags.split);
+    options.split_counts = ParseSplitCounts("--split", flags.split);
   } else if (flags.count_option->count() > 0) {
     if (flags.count <= 0) throw InputError("--count = " + std::to_string(flags.count) + ": must be at least 1 image");
     options.split_counts = SplitCountsFor(flags.count);
   }
-  const auto [lo, hi] = ParseRange("--codes-per-image", flags.codes_per_image);
+  const auto [lo, hi] = ParseCodesPerImage("--codes-per-image", flags.codes_per_image);
   options.generator.codes_min = lo;
   options.generator.codes_max = hi;
   const DatasetSummary summary = GenerateDataset(options);

@@ -2,13 +2,31 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
-
 #include <exception>
+#include <optional>
+#include <string>
+
 #include <opencv2/core/utils/logger.hpp>
 
 #include "app/command.h"
+#include "app/option_flags.h"
 #include "core/error.h"
+#include "core/option_error.h"
 #include "yardstick/version.h"
+
+namespace {
+
+// "eval ablation" for `yardstick eval ablation ...`: the parsed subcommand chain.
+std::string CommandPath(const CLI::App& app) {
+  std::string path;
+  for (const CLI::App* command = &app; !command->get_subcommands().empty();) {
+    command = command->get_subcommands().front();
+    path += (path.empty() ? "" : " ") + command->get_name();
+  }
+  return path;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace yardstick;
@@ -35,18 +53,16 @@ int main(int argc, char** argv) {
   RegisterTrainCommand(app, action);
   try {
     app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return kExitBadInput;
+    // --help and --version are "errors" that exit 0; every other parse error is bad usage.
+    return app.exit(e) == 0 ? kExitOk : kExitBadInput;
   }
   try {
     return action ? action() : kExitBadInput;
+  } catch (const OptionError& e) {
+    const std::optional<std::string> flag = FlagOfField(CommandPath(app), e.field());
+    std::fprintf(stderr, "yardstick: error: %s %s\n", flag ? flag->c_str() : e.field().c_str(), e.problem().c_str());
+    return kExitBadInput;
   } catch (const InputError& e) {
     std::fprintf(stderr, "yardstick: error: %s\n", e.what());
     return kExitBadInput;

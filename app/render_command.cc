@@ -1,5 +1,6 @@
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -21,64 +22,34 @@ namespace yardstick {
 namespace {
 
 struct RenderFlags {
-  std::string scene;
-  std::string out;
-  int frames = 0;
+  std::string scene, out, sensor = "on", format = "png";
   uint64_t seed = 0;
-  bool seed_given = false;
-  int jobs = 1;
-  std::string sensor = "on";
-  bool depth = false;
-  bool no_video = false;
-  std::string format = "png";
-  bool strict = false;
-  bool overwrite = false;
-  bool quiet = false;
+  bool seed_given = false, no_video = false;
+  RenderRunOptions options;
 };
 
-// The embedded default: scenes/paper_yard.yaml of the working folder, else of the source tree.
+// The embedded default: scenes/paper_yard.yaml of the working folder, else the shipped one.
 fs::path DefaultScene() {
-  const fs::path local = fs::path("scenes") / "paper_yard.yaml";
   std::error_code ec;
-  if (fs::is_regular_file(local, ec)) return local;
-  return BuiltInScenesDir() / "paper_yard.yaml";
+  const fs::path local = fs::path("scenes") / "paper_yard.yaml";
+  return fs::is_regular_file(local, ec) ? local : BuiltInScenesDir() / "paper_yard.yaml";
 }
 
-int RunRender(const RenderFlags& flags) {
-  if (flags.out.empty()) throw InputError("--out is required");
-  if (flags.frames < 0) throw InputError("--frames = " + std::to_string(flags.frames) + ": must be at least 1");
-  if (flags.jobs < 0) throw InputError("--jobs = " + std::to_string(flags.jobs) + ": must be 0 (all cores) or more");
-  if (flags.sensor != "on" && flags.sensor != "off")
-    throw InputError("--sensor = '" + flags.sensor + "': expected on or off");
-  if (flags.format != "png" && flags.format != "jpg")
-    throw InputError("--format = '" + flags.format + "': expected png or jpg");
+int RunRender(RenderFlags& flags) {
   const fs::path scene_path = flags.scene.empty() ? DefaultScene() : fs::path(flags.scene);
   // Everything the user can get wrong is checked before any output exists.
   Scene scene = LoadSceneFile(scene_path, flags.seed_given ? std::optional<uint64_t>(flags.seed) : std::nullopt);
   if (flags.sensor == "off") scene.sensor.enabled = false;
-
-  RenderRunOptions options;
+  RenderRunOptions& options = flags.options;
   options.folder.out = flags.out;
-  options.folder.overwrite = flags.overwrite;
-  options.folder.depth = flags.depth;
   options.folder.video = !flags.no_video;
   options.folder.format = flags.format == "jpg" ? FrameFormat::kJpg : FrameFormat::kPng;
-  options.frames = flags.frames;
-  options.jobs = flags.jobs;
-  options.strict = flags.strict;
-  options.quiet = flags.quiet;
-  options.parameters = {{"scene", scene_path.string()},
-                        {"seed", scene.seed},
-                        {"layout_seed", scene.layout_seed},
-                        {"layout_seed_fixed", scene.layout_seed_fixed},
-                        {"frames", flags.frames},
-                        {"sensor", flags.sensor},
-                        {"depth", flags.depth},
-                        {"video", !flags.no_video},
-                        {"format", flags.format},
-                        {"strict", flags.strict}};
+  options.parameters = {{"scene", scene_path.string()},     {"seed", scene.seed},
+                        {"layout_seed", scene.layout_seed}, {"layout_seed_fixed", scene.layout_seed_fixed},
+                        {"frames", options.frames},         {"sensor", flags.sensor},
+                        {"depth", options.folder.depth},    {"video", options.folder.video},
+                        {"format", flags.format},           {"strict", options.strict}};
   CheckOutputDirectory(options.folder.out, options.folder.overwrite, "--out");
-
 #if YARDSTICK_HAVE_GL
   const RendererFactory factory = [](const Scene& s) { return MakeOsmesaRenderer(s); };
 #else
@@ -99,6 +70,7 @@ int RunRender(const RenderFlags& flags) {
 
 void RegisterRenderCommand(CLI::App& app, CommandAction& action) {
   auto flags = std::make_shared<RenderFlags>();
+  RenderRunOptions& options = flags->options;
   CLI::App* cmd = app.add_subcommand(
       "render",
       "Fly a virtual drone through a scene and write the run folder: frames, video.mp4, camera.yaml, groundtruth.txt "
@@ -106,20 +78,27 @@ void RegisterRenderCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("--scene", flags->scene,
                   "Scene file (YAML, docs/reference/scene-format.md); default scenes/paper_yard.yaml");
   cmd->add_option("--out", flags->out, "Run folder (created; refused if it exists and is not empty)")->required();
-  cmd->add_option("--frames", flags->frames, "Keep the first N frames of the flight (0 = all)")->default_val(0);
+  cmd->add_option("--frames", options.frames, "Keep the first N frames of the flight (0 = all)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   auto* seed = cmd->add_option("--seed", flags->seed,
                                "Seed for everything random (layout too, unless the scene fixes layout_seed)");
-  cmd->add_option("--jobs", flags->jobs,
+  cmd->add_option("--jobs", options.jobs,
                   "Worker threads, each with its own backend; 0 = all cores (output does not depend on it)")
-      ->default_val(1);
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--sensor", flags->sensor, "on, or off for the ideal image (lens distortion is kept)")
-      ->default_str("on");
-  cmd->add_flag("--depth", flags->depth, "Also write depth/NNNNNN.exr (float32 metres along the optical axis)");
+      ->capture_default_str()
+      ->check(CLI::IsMember({"on", "off"}));
+  cmd->add_flag("--depth", options.folder.depth, "Also write depth/NNNNNN.exr (float32 metres along the optical axis)");
   cmd->add_flag("--no-video", flags->no_video, "Skip video.mp4");
-  cmd->add_option("--format", flags->format, "Frame files: png (lossless) or jpg")->default_str("png");
-  cmd->add_flag("--strict", flags->strict, "Exit 2 when no frame shows a ground code");
-  cmd->add_flag("--overwrite", flags->overwrite, "Replace an existing --out folder once the new one is complete");
-  cmd->add_flag("--quiet", flags->quiet, "No progress line");
+  cmd->add_option("--format", flags->format, "Frame files: png (lossless) or jpg")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"png", "jpg"}));
+  cmd->add_flag("--strict", options.strict, "Exit 2 when no frame shows a ground code");
+  cmd->add_flag("--overwrite", options.folder.overwrite,
+                "Replace an existing --out folder once the new one is complete");
+  cmd->add_flag("--quiet", options.quiet, "No progress line");
   cmd->callback([flags, seed, &action] {
     flags->seed_given = seed->count() > 0;
     action = [flags] { return RunRender(*flags); };

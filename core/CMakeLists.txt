@@ -2,10 +2,11 @@ add_library(yardstick_core
   atomic_write.cc
   camera.cc
   coco.cc
+  data_dir.cc
   geometry.cc
   image_io.cc
-  json_fields.cc
   image_list.cc
+  json_fields.cc
   json_io.cc
   marker_geometry.cc
   parallel_for.cc
@@ -19,6 +20,7 @@ add_library(yardstick_core
   rng.cc
   run_folder.cc
   statistics.cc
+  subprocess.cc
   yaml_reader.cc
 )
 add_library(yardstick::core ALIAS yardstick_core)

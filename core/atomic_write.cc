@@ -99,4 +99,20 @@ void StagedDirectory::Commit() {
   committed_ = true;
 }
 
+void WriteFolderAtomic(const fs::path& path, bool overwrite, const std::vector<OutputFile>& files) {
+  StagedDirectory staged(path, overwrite);
+  WriteFilesAtomic(staged.staging(), files);
+  staged.Commit();
+}
+
+void WriteFilesAtomic(const fs::path& folder, const std::vector<OutputFile>& files) {
+  for (const OutputFile& file : files) WriteFileAtomic(folder / file.name, file.bytes);
+}
+
+std::string FileNames(const std::vector<OutputFile>& files) {
+  std::string names;
+  for (const OutputFile& file : files) names += (names.empty() ? "" : ", ") + file.name;
+  return names;
+}
+
 }  // namespace yardstick

@@ -1,7 +1,9 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <string_view>
+#include <vector>
 
 namespace yardstick {
 
@@ -29,6 +31,22 @@ class StagedDirectory {
   std::filesystem::path staging_path_;
   bool committed_ = false;
 };
+
+// One file of an output folder: its name inside the folder and its bytes.
+struct OutputFile {
+  std::string name;
+  std::string bytes;
+};
+
+// Writes `files` as the folder `path`, built under a temporary sibling and renamed into place
+// whole (StagedDirectory), refusing an existing non-empty folder unless `overwrite`.
+void WriteFolderAtomic(const std::filesystem::path& path, bool overwrite, const std::vector<OutputFile>& files);
+
+// Writes each of `files` into the existing folder `folder`, each atomically (WriteFileAtomic).
+void WriteFilesAtomic(const std::filesystem::path& folder, const std::vector<OutputFile>& files);
+
+// "a, b, c": the files' names, for a closing message.
+std::string FileNames(const std::vector<OutputFile>& files);
 
 // Refuses (InputError) an output path that names an existing file or a non-empty folder
 // (unless overwrite), or whose parent cannot be created. Called before any work starts.

@@ -116,4 +116,14 @@ std::unique_ptr<FrameSource> OpenImageFolderFrames(const fs::path& folder, const
   return std::make_unique<ImageListSource>(std::move(frames), camera, fps, "images:" + folder.string());
 }
 
+std::unique_ptr<FrameSource> OpenFrames(const FrameSourceSpec& spec) {
+  if (!spec.run.empty() + !spec.video.empty() + !spec.images.empty() != 1) {
+    throw InputError("give exactly one of --run, --video, --images");
+  }
+  if (!spec.run.empty()) return OpenRunFolderFrames(spec.run);
+  if (spec.camera.empty()) throw InputError("--video and --images need --camera camera.yaml");
+  if (!spec.video.empty()) return OpenVideoFrames(spec.video, spec.camera);
+  return OpenImageFolderFrames(spec.images, spec.camera, spec.fps);
+}
+
 }  // namespace yardstick

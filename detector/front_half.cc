@@ -1,8 +1,11 @@
 #include "detector/front_half.h"
 
+#include <chrono>
+
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
+#include "core/option_error.h"
 #include "core/parallel_for.h"
 #include "core/progress.h"
 #include "detector/code_reader.h"
@@ -11,7 +14,7 @@
 namespace yardstick {
 
 void FrontHalfOptions::Check() const {
-  if (jobs < 0) throw InputError("--jobs = " + std::to_string(jobs) + ": must be 0 (all cores) or more");
+  if (jobs < 0) throw OptionError("jobs", "= " + std::to_string(jobs) + ": must be 0 (all cores) or more");
 }
 
 FrameDetections DetectCodes(const Frame& frame, const Segmenter& segmenter) {
@@ -60,6 +63,17 @@ std::vector<FrameDetections> RunFrontHalf(FrameSource& source, const Segmenter& 
   }
   progress.Finish();
   return all;
+}
+
+DetectionPass DetectAll(FrameSource& source, const Segmenter& segmenter, const FrontHalfOptions& options) {
+  DetectionPass pass;
+  pass.header.camera = source.camera();
+  pass.header.source = source.description();
+  pass.header.segmenter = segmenter.name();
+  const auto start = std::chrono::steady_clock::now();
+  pass.frames = RunFrontHalf(source, segmenter, options);
+  pass.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return pass;
 }
 
 }  // namespace yardstick

@@ -20,4 +20,13 @@ struct FrontHalfOptions {
 std::vector<FrameDetections> RunFrontHalf(FrameSource& source, const Segmenter& segmenter,
                                           const FrontHalfOptions& options);
 
+// One detection pass: what a detections file holds (the header names the source's camera and
+// description and the segmenter) and the pass's wall time, for `timings`.
+struct DetectionPass {
+  DetectionsHeader header;
+  std::vector<FrameDetections> frames;
+  double seconds = 0.0;
+};
+DetectionPass DetectAll(FrameSource& source, const Segmenter& segmenter, const FrontHalfOptions& options);
+
 }  // namespace yardstick

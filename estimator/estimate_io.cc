@@ -201,4 +201,17 @@ std::vector<EstimatedPosition> ReadEstimatedPositions(const std::filesystem::pat
   return out;
 }
 
+std::string EstimateSummary(const EstimateResult& result, size_t frames, const std::string& out) {
+  int located = 0;
+  for (const InventoryEstimate& code : result.inventory) located += code.status == InventoryStatus::kOk;
+  std::string summary = std::to_string(frames) + " frames (" + std::to_string(result.frames_with_pose) +
+                        " with a drone pose), " + std::to_string(result.inventory.size()) + " inventory codes, " +
+                        std::to_string(located) + " located -> " + out;
+  if (result.payloads_outside_schema > 0) {
+    summary += "\n" + std::to_string(result.payloads_outside_schema) +
+               " decoded payloads were outside the YS1 schema and ignored";
+  }
+  return summary;
+}
+
 }  // namespace yardstick

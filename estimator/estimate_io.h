@@ -43,4 +43,8 @@ struct EstimatedPosition {
 // Throws InputError naming the file and field.
 std::vector<EstimatedPosition> ReadEstimatedPositions(const std::filesystem::path& path);
 
+// "300 frames (300 with a drone pose), 50 inventory codes, 50 located -> OUT", and a second line
+// when decoded payloads were outside the schema: what `estimate` prints.
+std::string EstimateSummary(const EstimateResult& result, size_t frames, const std::string& out);
+
 }  // namespace yardstick

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/option_error.h"
 #include "estimator/estimate_stages.h"
 #include "estimator/position/dbscan.h"
 #include "estimator/position/triangulation.h"
@@ -14,20 +15,25 @@ void EstimatorOptions::Check() const {
   DbscanOptions dbscan;
   dbscan.eps = dbscan_eps;
   dbscan.min_pts = dbscan_min_pts;
-  dbscan.Check();
+  try {
+    dbscan.Check();
+  } catch (const OptionError& e) {
+    throw OptionError("dbscan_" + e.field(), e.problem());  // this struct's name of the field
+  }
   TriangulationOptions triangulation;
   triangulation.min_sin_angle = min_sin_angle;
   triangulation.min_baseline_m = min_baseline_m;
   triangulation.num_threads = num_threads;
   triangulation.Check();
   if (!(inventory_side_m > 0.0) || !std::isfinite(inventory_side_m)) {
-    throw InputError("--inventory-side must be a positive length in metres, got " + std::to_string(inventory_side_m));
+    throw OptionError("inventory_side_m",
+                      "= " + std::to_string(inventory_side_m) + ": must be a positive length in metres");
   }
   if (fuse_code_pose && position != PositionMethod::kReprojection) {
-    throw InputError("--fuse-code-pose needs --position reprojection");
+    throw OptionError("fuse_code_pose", "needs the reprojection position method");
   }
   if (reprojection_consensus && position != PositionMethod::kReprojection) {
-    throw InputError("--consensus needs --position reprojection");
+    throw OptionError("reprojection_consensus", "needs the reprojection position method");
   }
 }
 

@@ -8,6 +8,7 @@ add_library(yardstick_eval
   plot_drawing.cc
   plot_scale.cc
   regression_check.cc
+  report_files.cc
   report_plots.cc
   run_truth.cc
   score.cc
@@ -18,3 +19,9 @@ add_library(yardstick_eval
 add_library(yardstick::eval ALIAS yardstick_eval)
 target_link_libraries(yardstick_eval PUBLIC yardstick::core yardstick::estimator Eigen3::Eigen opencv_core
   PRIVATE yardstick::detector opencv_imgproc opencv_imgcodecs yaml-cpp)
+# The sweep's trial runner renders scenes in memory through a factory the app injects: it needs
+# the renderer's scene model (never its GL backend).
+if(TARGET yardstick::renderer)
+  target_sources(yardstick_eval PRIVATE sweep_trial.cc)
+  target_link_libraries(yardstick_eval PUBLIC yardstick::renderer)
+endif()

@@ -3,7 +3,12 @@
 #include <algorithm>
 
 #include "core/error.h"
+#include "core/option_error.h"
 #include "core/pose.h"
+#include "core/run_folder.h"
+#include "detector/frame_sources.h"
+#include "detector/front_half.h"
+#include "detector/segmenter.h"
 #include "estimator/position/dbscan.h"
 #include "estimator/position_estimator.h"
 
@@ -118,12 +123,12 @@ PaperFigure PaperTable2(const AblationVariant& variant, KeypointSet keypoints) {
 }
 
 void AblationOptions::Check() const {
-  if (pnp.empty()) throw InputError("--pnp: give at least one solver");
-  if (!(dbscan_eps > 0.0)) throw InputError("--dbscan-eps = " + std::to_string(dbscan_eps) + ": must be positive");
+  if (pnp.empty()) throw OptionError("pnp", "is empty: give at least one solver");
+  if (!(dbscan_eps > 0.0)) throw OptionError("dbscan_eps", "= " + std::to_string(dbscan_eps) + ": must be positive");
   if (dbscan_min_pts < 1)
-    throw InputError("--dbscan-min-pts = " + std::to_string(dbscan_min_pts) + ": must be at least 1");
+    throw OptionError("dbscan_min_pts", "= " + std::to_string(dbscan_min_pts) + ": must be at least 1");
   if (pair_sample_points < 1)
-    throw InputError("pair_sample_points = " + std::to_string(pair_sample_points) + ": must be at least 1");
+    throw OptionError("pair_sample_points", "= " + std::to_string(pair_sample_points) + ": must be at least 1");
 }
 
 std::vector<BeyondPaperRow> BeyondPaperRows(const AblationOptions& options) {
@@ -179,6 +184,30 @@ AblationReport RunAblationReport(const std::vector<AblationRun>& runs, const Abl
   report.findings = AblationFindings(report.cells);
   report.beyond_findings = BeyondPaperFindings(report.cells, report.beyond);
   return report;
+}
+
+std::vector<AblationRun> DetectAblationRuns(const std::vector<std::filesystem::path>& run_dirs,
+                                            const std::string& segmenter_spec, int jobs, bool quiet) {
+  std::vector<AblationRun> runs;
+  std::vector<std::unique_ptr<FrameSource>> sources;
+  for (const std::filesystem::path& run_dir : run_dirs) {
+    AblationRun run;
+    run.run_dir = run_dir;
+    run.truth = ReadRunTruth(run_dir);
+    run.truth_trajectory = RunFolder(run_dir).ReadTruthTrajectoryIfAny();
+    sources.push_back(OpenRunFolderFrames(run_dir));
+    runs.push_back(std::move(run));
+  }
+  FrontHalfOptions front;
+  front.jobs = jobs;
+  front.quiet = quiet;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    // One detection pass per run; every variant and solver reuses it.
+    DetectionPass pass = DetectAll(*sources[i], *MakeSegmenter(segmenter_spec, runs[i].run_dir), front);
+    runs[i].header = std::move(pass.header);
+    runs[i].frames = std::move(pass.frames);
+  }
+  return runs;
 }
 
 }  // namespace yardstick

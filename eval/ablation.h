@@ -48,6 +48,11 @@ struct AblationRun {
   std::vector<TumPose> truth_trajectory;  // groundtruth.txt, one pose per frame; empty when the run has none
 };
 
+// `eval ablation`'s input: every run folder read and checked first (markers, trajectory, frames),
+// then one detection pass per run with the segmenter `segmenter_spec` on `jobs` threads.
+std::vector<AblationRun> DetectAblationRuns(const std::vector<std::filesystem::path>& run_dirs,
+                                            const std::string& segmenter_spec, int jobs, bool quiet);
+
 struct AblationCell {
   const AblationVariant* variant = nullptr;
   KeypointSet keypoints = KeypointSet::kQuad;

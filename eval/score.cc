@@ -8,6 +8,7 @@
 #include <Eigen/Cholesky>
 
 #include "core/statistics.h"
+#include "core/string_printf.h"
 
 namespace yardstick {
 
@@ -79,6 +80,39 @@ ScoreReport ScoreEstimate(const std::vector<TruthMarker>& truth, const std::vect
   for (const EstimatedPosition& code : estimate) report.unknown_payloads += known.count(code.payload) == 0;
   report.errors = ComputeErrorStats(errors);
   return report;
+}
+
+Json ScoreReportJson(const ScoreReport& report) {
+  Json codes = Json::array();
+  for (const CodeScore& code : report.codes) {
+    codes.push_back({{"marker", code.marker_id},
+                     {"payload", code.payload},
+                     {"status", code.status},
+                     {"error_m", code.error_m ? Json(*code.error_m) : Json(nullptr)}});
+  }
+  const ErrorStats& e = report.errors;
+  return {{"located", e.count},
+          {"codes", static_cast<int>(report.codes.size())},
+          {"error_m", {{"mean", e.mean}, {"sd", e.sd}, {"median", e.median}, {"p90", e.p90}, {"max", e.max}}},
+          {"unknown_payloads", report.unknown_payloads},
+          {"per_code", codes}};
+}
+
+std::string ScoreTable(const ScoreReport& report) {
+  std::string table = StringPrintf("%-8s %-32s %-18s %s\n", "marker", "payload", "status", "error (m)");
+  for (const CodeScore& code : report.codes) {
+    const std::string error = code.error_m ? StringPrintf("%.4f", *code.error_m) : "-";
+    table += StringPrintf("%-8s %-32s %-18s %s\n", code.marker_id.c_str(), code.payload.c_str(), code.status.c_str(),
+                          error.c_str());
+  }
+  const ErrorStats& e = report.errors;
+  table += StringPrintf(
+      "located %d of %zu inventory codes: error mean %.4f m, SD %.4f m, median %.4f m, p90 %.4f m, max %.4f m\n",
+      e.count, report.codes.size(), e.mean, e.sd, e.median, e.p90, e.max);
+  if (report.unknown_payloads > 0) {
+    table += StringPrintf("%d estimated payloads match no marker of the run\n", report.unknown_payloads);
+  }
+  return table;
 }
 
 }  // namespace yardstick

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "core/json_io.h"
 #include "estimator/estimate_io.h"
 #include "estimator/position_estimator.h"
 #include "eval/run_truth.h"
@@ -44,6 +45,12 @@ ErrorStats ComputeErrorStats(std::vector<double> errors);
 
 // The back half's per-code results in the form eval scores (as estimate.json would give them).
 std::vector<EstimatedPosition> ToEstimatedPositions(const std::vector<InventoryEstimate>& inventory);
+
+// `eval score --out`: the located count, error statistics and every code's status and error.
+Json ScoreReportJson(const ScoreReport& report);
+
+// What `eval score` prints: a line per code, then the statistics.
+std::string ScoreTable(const ScoreReport& report);
 
 // One sample per inventory code of the run.
 ScoreReport ScoreEstimate(const std::vector<TruthMarker>& truth, const std::vector<EstimatedPosition>& estimate);

@@ -10,6 +10,7 @@
 
 #include "core/coco.h"
 #include "core/error.h"
+#include "core/option_error.h"
 #include "core/parallel_for.h"
 #include "core/progress.h"
 #include "core/run_folder.h"
@@ -170,9 +171,9 @@ Json SegmentationJson(const SegmentationSummary& s, const SegmentationReportInfo
 // ---- Evaluation drivers -------------------------------------------------------------------
 
 void SegmentationEvalOptions::Check() const {
-  if (jobs < 0) throw InputError("--jobs = " + std::to_string(jobs) + ": must be 0 (all cores) or more");
-  if (stride < 1) throw InputError("--stride = " + std::to_string(stride) + ": must be 1 or more");
-  if (!(min_side_px >= 0.0)) throw InputError("minimum side must be >= 0 px");
+  if (jobs < 0) throw OptionError("jobs", "= " + std::to_string(jobs) + ": must be 0 (all cores) or more");
+  if (stride < 1) throw OptionError("stride", "= " + std::to_string(stride) + ": must be 1 or more");
+  if (!(min_side_px >= 0.0)) throw OptionError("min_side_px", "= " + std::to_string(min_side_px) + ": must be >= 0 px");
 }
 
 namespace {
@@ -340,6 +341,19 @@ std::vector<ImageSegmentation> EvaluateRunSegmentation(const fs::path& run_dir, 
   }
   if (items.empty()) throw InputError(frames_file + " lists no frame");
   return EvaluateItems(items, segmenter, options);
+}
+
+SegmentationEvaluation EvaluateSegmentation(bool run, const fs::path& source, const Segmenter& segmenter,
+                                            const SegmentationEvalOptions& options) {
+  SegmentationEvaluation evaluation;
+  evaluation.images = run ? EvaluateRunSegmentation(source, segmenter, options)
+                          : EvaluateDatasetSegmentation(source, segmenter, options);
+  evaluation.info.source_kind = run ? "run" : "dataset";
+  evaluation.info.source = source.string();
+  evaluation.info.segmenter = segmenter.name();
+  evaluation.info.stride = options.stride;
+  evaluation.info.min_side_px = options.min_side_px;
+  return evaluation;
 }
 
 }  // namespace yardstick

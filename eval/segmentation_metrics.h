@@ -107,4 +107,13 @@ std::vector<ImageSegmentation> EvaluateDatasetSegmentation(const std::filesystem
 std::vector<ImageSegmentation> EvaluateRunSegmentation(const std::filesystem::path& run_dir, const Segmenter& segmenter,
                                                        const SegmentationEvalOptions& options);
 
+// `eval segmentation` on a generated split (`run` false) or a run folder: every image's result
+// and the report's settings.
+struct SegmentationEvaluation {
+  SegmentationReportInfo info;
+  std::vector<ImageSegmentation> images;
+};
+SegmentationEvaluation EvaluateSegmentation(bool run, const std::filesystem::path& source, const Segmenter& segmenter,
+                                            const SegmentationEvalOptions& options);
+
 }  // namespace yardstick

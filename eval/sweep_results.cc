@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <set>
 #include <tuple>
 
 #include "core/error.h"
 #include "core/statistics.h"
+#include "core/string_printf.h"
 #include "eval/score.h"
 
 namespace yardstick {
@@ -139,6 +141,49 @@ MergedSweep MergeSweepRows(std::vector<Json> rows) {
   }
   return {std::move(rows),
           {{"format", "yardstick-sweep-summary"}, {"version", 2}, {"trials", trials}, {"cells", summary}}};
+}
+
+std::vector<Json> ReadShardRows(const std::filesystem::path& sweep_dir) {
+  const std::filesystem::path shards = sweep_dir / "shards";
+  std::error_code ec;
+  if (!std::filesystem::is_directory(shards, ec)) {
+    throw InputError("sweep merge: '" + shards.string() + "' does not exist");
+  }
+  std::vector<Json> rows;
+  for (const auto& entry : std::filesystem::directory_iterator(shards)) {
+    if (entry.path().extension() != ".jsonl") continue;
+    std::ifstream in(entry.path());
+    std::string line;
+    int number = 0;
+    while (std::getline(in, line)) {
+      ++number;
+      if (line.empty()) continue;
+      try {
+        rows.push_back(Json::parse(line));
+      } catch (const nlohmann::json::exception& e) {
+        throw InputError("'" + entry.path().string() + "' line " + std::to_string(number) + ": " + e.what());
+      }
+    }
+  }
+  return rows;
+}
+
+std::string SweepSummaryTable(const Json& summary) {
+  std::string table = StringPrintf("%-6s %-40s %-6s %-9s %-6s %7s %10s %10s %22s %10s\n", "cell", "params", "method",
+                                   "keypoints", "pnp", "trials", "located", "mean (m)", "95% CI (m)", "in 95% ell");
+  for (const Json& cell : summary.at("cells")) {
+    const bool has_coverage = cell.contains("coverage_95") && cell["coverage_95"].is_number();
+    const std::string coverage =
+        has_coverage ? std::to_string(static_cast<int>(std::lround(100.0 * cell["coverage_95"].get<double>()))) + "%"
+                     : "-";
+    table += StringPrintf("%-6d %-40s %-6s %-9s %-6s %7d %9.1f%% %10.4f   [%.4f, %.4f] %10s\n", cell["cell"].get<int>(),
+                          cell["params"].dump().c_str(), cell.value("method", std::string("paper")).c_str(),
+                          cell["keypoints"].get<std::string>().c_str(), cell["pnp"].get<std::string>().c_str(),
+                          cell["trials"].get<int>(), 100.0 * cell["located_fraction"].get<double>(),
+                          cell["mean_of_mean_error_m"].get<double>(), cell["ci95_m"][0].get<double>(),
+                          cell["ci95_m"][1].get<double>(), coverage.c_str());
+  }
+  return table;
 }
 
 }  // namespace yardstick

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,14 @@ struct MergedSweep {
   Json summary;
 };
 MergedSweep MergeSweepRows(std::vector<Json> rows);
+
+// Every row of the shard files SWEEP_DIR/shards/*.jsonl. Throws InputError naming the file and
+// line of a row that is no JSON, and when the folder has no shards/.
+std::vector<Json> ReadShardRows(const std::filesystem::path& sweep_dir);
+
+// The summary's cells as the text table `sweep merge` prints: params, setting, trials, share
+// located, mean error with its 95% interval, ellipsoid coverage.
+std::string SweepSummaryTable(const Json& summary);
 
 // The row's `method`, "paper" when it has none.
 std::string SweepRowMethod(const Json& row);

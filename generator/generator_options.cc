@@ -1,8 +1,12 @@
 #include "generator/generator_options.h"
 
+#include <charconv>
 #include <cmath>
+#include <optional>
+#include <regex>
 
 #include "core/error.h"
+#include "core/option_error.h"
 #include "core/qr_symbol.h"
 
 namespace yardstick {
@@ -16,7 +20,15 @@ template <typename T>
   } else {
     text = value;
   }
-  throw InputError(field + " = " + text + ": " + why);
+  throw OptionError(field, "= " + text + ": " + why);
+}
+
+// A whole number of `text` that fits an int; nullopt otherwise.
+std::optional<int> ToInt(const std::string& text) {
+  int value = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  return value;
 }
 
 void CheckFraction(const std::string& field, double value) {
@@ -26,10 +38,10 @@ void CheckFraction(const std::string& field, double value) {
 }  // namespace
 
 void GeneratorOptions::Check() const {
-  if (image_size < 64 || image_size > 8192) Bad("--size", image_size, "must lie in [64, 8192] pixels");
-  if (codes_min < 1) Bad("--codes-per-image (minimum)", codes_min, "must be at least 1");
-  if (codes_max < codes_min) Bad("--codes-per-image (maximum)", codes_max, "must be at least the minimum");
-  if (codes_max > 30) Bad("--codes-per-image (maximum)", codes_max, "must be at most 30");
+  if (image_size < 64 || image_size > 8192) Bad("image_size", image_size, "must lie in [64, 8192] pixels");
+  if (codes_min < 1) Bad("codes_min", codes_min, "must be at least 1");
+  if (codes_max < codes_min) Bad("codes_max", codes_max, "must be at least the minimum");
+  if (codes_max > 30) Bad("codes_max", codes_max, "must be at most 30");
   if (!(min_side_px >= 40.0)) Bad("min_side_px", min_side_px, "must be at least 40 (1.4 px per module)");
   if (!(max_side_fraction > 0.0 && max_side_fraction <= 0.7))
     Bad("max_side_fraction", max_side_fraction, "must lie in (0, 0.7]");
@@ -39,38 +51,62 @@ void GeneratorOptions::Check() const {
   if (!(max_foreshortening >= 0.0 && max_foreshortening <= 0.7))
     Bad("max_foreshortening", max_foreshortening, "must lie in [0, 0.7]");
   CheckFraction("hard_negative_rate", hard_negative_rate);
-  CheckFraction("--occlusion", occlusion_rate);
-  CheckFraction("--dirt", dirt_rate);
+  CheckFraction("occlusion_rate", occlusion_rate);
+  CheckFraction("dirt_rate", dirt_rate);
   if (!(photometric_strength >= 0.0 && photometric_strength <= 2.0))
     Bad("photometric_strength", photometric_strength, "must lie in [0, 2]");
 
   const double max_side = max_side_fraction * image_size;
   if (max_side < min_side_px) {
-    throw InputError("--size " + std::to_string(image_size) + " is too small: the largest code side (" +
-                     std::to_string(static_cast<int>(max_side)) + " px) is below the smallest (" +
-                     std::to_string(static_cast<int>(min_side_px)) + " px)");
+    throw OptionError("image_size", "= " + std::to_string(image_size) + " is too small: the largest code side (" +
+                                        std::to_string(static_cast<int>(max_side)) + " px) is below the smallest (" +
+                                        std::to_string(static_cast<int>(min_side_px)) + " px)");
   }
   // Each code with its quiet zone occupies at least this square; random placement of convex
   // quads needs roughly twice the bare area, so refuse layouts that cannot be drawn.
   const double footprint = min_side_px * kQrModulesWithQuietZone / kQrModules * (1.0 + 2.0 * max_corner_jitter);
   if (codes_max * footprint * footprint > 0.45 * image_size * image_size) {
-    throw InputError("--size " + std::to_string(image_size) + " is too small for " + std::to_string(codes_max) +
-                     " codes of at least " + std::to_string(static_cast<int>(min_side_px)) +
-                     " px each (with quiet zones); use a larger --size or fewer --codes-per-image");
+    throw OptionError("image_size", "= " + std::to_string(image_size) + " is too small for " +
+                                        std::to_string(codes_max) + " codes of at least " +
+                                        std::to_string(static_cast<int>(min_side_px)) +
+                                        " px each (with quiet zones): make the images larger or the codes fewer");
   }
 }
 
 void DatasetOptions::Check() const {
   generator.Check();
-  if (out.empty()) throw InputError("--out is required");
+  if (out.empty()) throw OptionError("out", "is required");
   int total = 0;
   for (size_t i = 0; i < split_counts.size(); ++i) {
     if (split_counts[i] < 0)
-      Bad(std::string("--split (") + kSplitNames[i] + ")", split_counts[i], "must not be negative");
+      Bad(std::string("split_counts[") + kSplitNames[i] + "]", split_counts[i], "must not be negative");
     total += split_counts[i];
   }
-  if (total <= 0) Bad("--count", total, "must be at least 1 image");
-  if (jobs < 0) Bad("--jobs", jobs, "must be 0 (all cores) or more");
+  if (total <= 0) Bad("split_counts (total)", total, "must be at least 1 image");
+  if (jobs < 0) Bad("jobs", jobs, "must be 0 (all cores) or more");
+}
+
+std::pair<int, int> ParseCodesPerImage(const std::string& flag, const std::string& text) {
+  static const std::regex kRange(R"(^\s*(\d+)\s*(?:-\s*(\d+))?\s*$)");
+  std::smatch m;
+  std::optional<int> lo, hi;
+  if (std::regex_match(text, m, kRange)) {
+    lo = ToInt(m[1]);
+    hi = m[2].matched ? ToInt(m[2]) : lo;
+  }
+  if (!lo || !hi) throw InputError(flag + " = '" + text + "': expected N or MIN-MAX, e.g. 2-5");
+  return {*lo, *hi};
+}
+
+std::array<int, 3> ParseSplitCounts(const std::string& flag, const std::string& text) {
+  static const std::regex kSplit(R"(^\s*(-?\d+)\s*,\s*(-?\d+)\s*,\s*(-?\d+)\s*$)");
+  std::smatch m;
+  std::array<std::optional<int>, 3> counts;
+  if (std::regex_match(text, m, kSplit)) counts = {ToInt(m[1]), ToInt(m[2]), ToInt(m[3])};
+  if (!counts[0] || !counts[1] || !counts[2]) {
+    throw InputError(flag + " = '" + text + "': expected TRAIN,VAL,TEST image counts, e.g. 4000,1000,1000");
+  }
+  return {*counts[0], *counts[1], *counts[2]};
 }
 
 std::array<int, 3> SplitCountsFor(int total) {

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <utility>
 
 namespace yardstick {
 
@@ -48,6 +49,14 @@ struct DatasetOptions {
 
   void Check() const;
 };
+
+// "2-5" or "3": the codes per image as (min, max). InputError naming `flag` when malformed or
+// out of int range.
+std::pair<int, int> ParseCodesPerImage(const std::string& flag, const std::string& text);
+
+// "4000,1000,1000": images per split (train, val, test). InputError naming `flag` when
+// malformed or out of int range.
+std::array<int, 3> ParseSplitCounts(const std::string& flag, const std::string& text);
 
 // `--count N` split 4:1:1 (rounded; small N may leave a split empty).
 std::array<int, 3> SplitCountsFor(int total);

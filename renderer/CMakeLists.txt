@@ -15,7 +15,6 @@ add_library(yardstick_renderer
   trajectory.cc
 )
 add_library(yardstick::renderer ALIAS yardstick_renderer)
-target_compile_definitions(yardstick_renderer PRIVATE YARDSTICK_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 target_link_libraries(yardstick_renderer
   PUBLIC yardstick::core opencv_core
   PRIVATE yaml-cpp opencv_imgproc opencv_imgcodecs opencv_videoio OpenImageIO::OpenImageIO)

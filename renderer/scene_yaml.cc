@@ -11,6 +11,7 @@
 #include <sstream>
 #include <vector>
 
+#include "core/data_dir.h"
 #include "core/error.h"
 #include "core/yaml_reader.h"
 #include "renderer/scene_layout.h"
@@ -31,7 +32,7 @@ using scene_yaml::ParseObject;
 using scene_yaml::ParseSensor;
 using scene_yaml::ParseTrajectory;
 
-fs::path BuiltInScenesDir() { return fs::path(YARDSTICK_SCENES_DIR); }
+fs::path BuiltInScenesDir() { return DataDir() / "scenes"; }
 
 Scene ParseSceneYaml(const std::string& text, const fs::path& source, std::optional<uint64_t> seed) {
   const YAML::Node root = LoadYamlText(text, source);

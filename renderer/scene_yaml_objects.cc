@@ -26,7 +26,14 @@ fs::path ResolveAsset(YamlMapReader& reader, const std::string& key, const fs::p
   const fs::path as_path(name);
   if (name.find('/') == std::string::npos && !as_path.has_extension()) {
     candidates.push_back(scene_dir / "assets" / (name + ".obj"));
-    candidates.push_back(BuiltInScenesDir() / "assets" / (name + ".obj"));
+    std::error_code ec;
+    if (!fs::is_regular_file(candidates.back(), ec)) {
+      try {
+        candidates.push_back(BuiltInScenesDir() / "assets" / (name + ".obj"));
+      } catch (const InputError&) {
+        // No data folder beside this executable (a test, a tool): only the scene's own assets.
+      }
+    }
   } else {
     candidates.push_back(as_path.is_absolute() ? as_path : scene_dir / as_path);
   }

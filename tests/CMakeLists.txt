@@ -10,7 +10,10 @@ function(yardstick_add_test name)
     YARDSTICK_BINARY="$<TARGET_FILE:yardstick>")
   # NO_PRETTY_VALUES: a test name ends in the instantiation's own name (Methods/PnpTest.Name/epnp),
   # never in the printed parameter (raw bytes, addresses that change between runs).
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 600)
+  # Test executables live outside build/ and PREFIX/bin: they find scenes/ and models/ through
+  # YARDSTICK_DATA_DIR (core/data_dir.h).
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES
+    PROPERTIES TIMEOUT 600 ENVIRONMENT "YARDSTICK_DATA_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()
 
 set(test_dirs core generator detector estimator eval app tree)

@@ -73,6 +73,18 @@ PnpMethod ParsePnpMethod(std::string_view text) {
   throw InputError("--pnp: '" + std::string(text) + "' is not one of epnp, ippe, ippe_square, sqpnp, iterative");
 }
 
+std::vector<PnpMethod> ParsePnpMethodList(std::string_view text) {
+  std::vector<PnpMethod> list;
+  for (size_t start = 0; start <= text.size();) {
+    const size_t comma = std::min(text.find(',', start), text.size());
+    if (comma > start) list.push_back(ParsePnpMethod(text.substr(start, comma - start)));
+    start = comma + 1;
+  }
+  if (list.empty())
+    throw InputError("--pnp = '" + std::string(text) + "': give a comma-separated list such as epnp,ippe");
+  return list;
+}
+
 PnpMethod EffectivePnpMethod(PnpMethod requested, KeypointSet keypoints) {
   if (requested == PnpMethod::kIppeSquare && keypoints != KeypointSet::kQuad) return PnpMethod::kIppe;
   return requested;

@@ -34,6 +34,8 @@ std::string_view ToString(PnpMethod method);
 // Throw InputError naming the flag and the accepted values.
 KeypointSet ParseKeypointSet(std::string_view text);
 PnpMethod ParsePnpMethod(std::string_view text);
+// "epnp,ippe": a comma-separated list, at least one (InputError otherwise).
+std::vector<PnpMethod> ParsePnpMethodList(std::string_view text);
 
 // IPPE_SQUARE needs the square's corners in OpenCV's order (-s/2, s/2), (s/2, s/2), (s/2, -s/2),
 // (-s/2, -s/2), which is exactly our quad order TL, TR, BR, BL in the marker frame. The data-zone

@@ -7,14 +7,15 @@
 #include <nanoflann.hpp>
 
 #include "core/error.h"
+#include "core/option_error.h"
 
 namespace yardstick {
 
 void DbscanOptions::Check() const {
   if (!(eps >= 0.0) || !std::isfinite(eps)) {
-    throw InputError("--dbscan-eps = " + std::to_string(eps) + " must be a finite distance >= 0 (metres)");
+    throw OptionError("eps", "= " + std::to_string(eps) + ": must be a finite distance >= 0 (metres)");
   }
-  if (min_pts < 1) throw InputError("--dbscan-min-pts = " + std::to_string(min_pts) + " must be >= 1");
+  if (min_pts < 1) throw OptionError("min_pts", "= " + std::to_string(min_pts) + ": must be >= 1");
 }
 
 namespace {

@@ -4,19 +4,19 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/option_error.h"
 #include "core/parallel_for.h"
 
 namespace yardstick {
 
 void TriangulationOptions::Check() const {
   if (!(min_sin_angle >= 0.0 && min_sin_angle < 1.0)) {
-    throw InputError("triangulation: min_sin_angle = " + std::to_string(min_sin_angle) + " must lie in [0, 1)");
+    throw OptionError("min_sin_angle", "= " + std::to_string(min_sin_angle) + ": must lie in [0, 1)");
   }
   if (!(min_baseline_m >= 0.0) || !std::isfinite(min_baseline_m)) {
-    throw InputError("triangulation: min_baseline_m = " + std::to_string(min_baseline_m) + " must be >= 0");
+    throw OptionError("min_baseline_m", "= " + std::to_string(min_baseline_m) + ": must be >= 0");
   }
-  if (num_threads < 0)
-    throw InputError("triangulation: num_threads = " + std::to_string(num_threads) + " must be >= 0");
+  if (num_threads < 0) throw OptionError("num_threads", "= " + std::to_string(num_threads) + ": must be >= 0");
 }
 
 namespace {

@@ -33,3 +33,19 @@ if(TARGET yardstick::renderer_gl)
     LIBS yardstick::core)
   add_dependencies(sweep_cli_test yardstick)
 endif()
+
+# The options-field -> flag table of the CLI, against the subcommands' --help.
+yardstick_add_test(option_flags_test
+  SOURCES option_flags_test.cc ${PROJECT_SOURCE_DIR}/app/option_flags.cc
+  LIBS yardstick::core)
+add_dependencies(option_flags_test yardstick)
+
+# `cmake --install` into a temporary prefix; the installed binary renders and estimates from
+# another working folder.
+if(TARGET yardstick::renderer_gl)
+  yardstick_add_test(install_cli_test
+    SOURCES install_cli_test.cc
+    LIBS yardstick::core)
+  target_compile_definitions(install_cli_test PRIVATE YARDSTICK_BUILD_DIR="${CMAKE_BINARY_DIR}")
+  add_dependencies(install_cli_test yardstick)
+endif()

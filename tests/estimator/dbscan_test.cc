@@ -7,6 +7,8 @@
 #include <random>
 
 #include "core/error.h"
+#include "core/option_error.h"
+#include "estimator/position_estimator.h"
 
 namespace yardstick {
 namespace {
@@ -155,20 +157,29 @@ TEST(DbscanTest, DenseHoverIsOneCluster) {
   EXPECT_EQ(r.cluster_sizes[0], 3000);
 }
 
-TEST(DbscanTest, CheckNamesTheFlag) {
+TEST(DbscanTest, CheckNamesTheField) {
   try {
     Options(-0.1, 3).Check();
     FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("--dbscan-eps"), std::string::npos);
+  } catch (const OptionError& e) {
+    EXPECT_EQ(e.field(), "eps");
   }
   try {
     Options(0.2, 0).Check();
     FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("--dbscan-min-pts"), std::string::npos);
+  } catch (const OptionError& e) {
+    EXPECT_EQ(e.field(), "min_pts");
   }
   EXPECT_THROW(Options(std::numeric_limits<double>::infinity(), 3).Check(), InputError);
+  // EstimatorOptions names its own fields, which the CLI maps to --dbscan-eps.
+  EstimatorOptions estimator;
+  estimator.dbscan_eps = -1.0;
+  try {
+    estimator.Check();
+    FAIL();
+  } catch (const OptionError& e) {
+    EXPECT_EQ(e.field(), "dbscan_eps");
+  }
 }
 
 }  // namespace

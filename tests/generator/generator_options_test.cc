@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "core/option_error.h"
 
 namespace yardstick {
 namespace {
@@ -18,17 +19,30 @@ std::string CheckMessage(const GeneratorOptions& options) {
 
 TEST(GeneratorOptionsTest, DefaultsAreValid) { EXPECT_EQ(CheckMessage(GeneratorOptions()), ""); }
 
+// Check() names the field (the CLI turns it into the flag: tests/app/option_flags_test.cc).
+std::string BadField(const GeneratorOptions& o) {
+  try {
+    o.Check();
+  } catch (const OptionError& e) {
+    return e.field();
+  }
+  return "";
+}
+
 TEST(GeneratorOptionsTest, BadFieldsAreNamed) {
   GeneratorOptions o;
   o.image_size = 10;
-  EXPECT_NE(CheckMessage(o).find("--size"), std::string::npos);
+  EXPECT_EQ(BadField(o), "image_size");
+  EXPECT_NE(CheckMessage(o).find("image_size = 10"), std::string::npos);
   o = GeneratorOptions();
   o.codes_min = 4;
   o.codes_max = 3;
-  EXPECT_NE(CheckMessage(o).find("--codes-per-image"), std::string::npos);
+  EXPECT_EQ(BadField(o), "codes_max");
   o = GeneratorOptions();
   o.occlusion_rate = 1.5;
-  EXPECT_NE(CheckMessage(o).find("--occlusion"), std::string::npos);
+  EXPECT_EQ(BadField(o), "occlusion_rate");
+  o = GeneratorOptions();
+  EXPECT_EQ(BadField(o), "");
 }
 
 TEST(GeneratorOptionsTest, ImageTooSmallForTheCodesIsRefused) {

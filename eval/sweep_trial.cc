@@ -1,0 +1,161 @@
+#include "eval/sweep_trial.h"
+
+#include <chrono>
+
+#include "core/error.h"
+#include "core/progress.h"
+#include "detector/front_half.h"
+#include "detector/segmenter.h"
+#include "estimator/position_estimator.h"
+#include "eval/score.h"
+#include "renderer/scene.h"
+#include "renderer/scene_yaml.h"
+
+namespace yardstick {
+namespace {
+
+std::vector<TruthMarker> SceneTruth(const Scene& scene) {
+  std::vector<TruthMarker> truth;
+  for (const MarkerSpec& m : scene.markers) {
+    TruthMarker t;
+    t.id = m.id;
+    t.ground = m.kind == MarkerKind::kGround;
+    t.payload = m.payload;
+    t.side_m = m.side_m;
+    t.T_world_marker = m.T_world_marker;
+    truth.push_back(t);
+  }
+  return truth;
+}
+
+// The paper's method per keypoint set x solver, and each other method once (it fixes its own
+// keypoints and solver).
+std::vector<std::pair<std::string, EstimatorOptions>> TrialSettings(const SweepConfig& config) {
+  std::vector<std::pair<std::string, EstimatorOptions>> settings;
+  for (const std::string& method : config.methods) {
+    if (method == "paper") {
+      for (const KeypointSet keypoints : config.keypoints) {
+        for (const PnpMethod pnp : config.pnp) {
+          EstimatorOptions options;
+          options.keypoints = keypoints;
+          options.pnp = pnp;
+          settings.emplace_back(method, options);
+        }
+      }
+    } else {
+      EstimatorOptions options;
+      ApplyMethodPreset(method, options);
+      settings.emplace_back(method, options);
+    }
+  }
+  return settings;
+}
+
+}  // namespace
+
+Json SweepRowJson(const SweepRow& row) {
+  Json params = Json::object();
+  for (const auto& [key, value] : row.params) params[key] = value;
+  return {{"trial", row.trial},
+          {"trials_total", row.trials_total},
+          {"cell", row.cell},
+          {"repeat", row.repeat},
+          {"params", params},
+          {"seed", row.seed},
+          {"method", row.method},
+          {"keypoints", std::string(ToString(row.keypoints))},
+          {"pnp", std::string(ToString(row.pnp))},
+          {"frames", row.frames},
+          {"frames_with_pose", row.frames_with_pose},
+          {"codes", row.codes},
+          {"located", row.located},
+          {"with_covariance", row.with_covariance},
+          {"inside_95", row.inside_95},
+          {"mean_m", row.mean_m},
+          {"sd_m", row.sd_m},
+          {"median_m", row.median_m},
+          {"max_m", row.max_m}};
+}
+
+std::vector<SweepRow> RunSweepTrial(const SweepConfig& config, const TrialSpec& trial,
+                                    const TrialFramesFactory& frames_factory, int jobs) {
+  const Scene scene = ParseSceneYaml(TrialSceneYaml(config, trial), config.scene, trial.seed);
+  const std::unique_ptr<FrameSource> source = frames_factory(scene);
+  if (config.segmenter != "classical") {
+    throw InputError("sweep: estimator.segmenter must be classical (frames are rendered in memory)");
+  }
+  const std::unique_ptr<Segmenter> segmenter = MakeSegmenter(config.segmenter, {});
+  FrontHalfOptions front;
+  front.jobs = jobs;
+  front.quiet = true;
+  DetectionsHeader header;
+  header.camera = scene.camera;
+  header.source = "memory";
+  header.segmenter = segmenter->name();
+  const std::vector<FrameDetections> frames = RunFrontHalf(*source, *segmenter, front);
+  const std::vector<TruthMarker> truth = SceneTruth(scene);
+  std::vector<SweepRow> rows;
+  for (auto& [method, options] : TrialSettings(config)) {
+    options.num_threads = 1;
+    const EstimateResult result = EstimatePositions(header, frames, options);
+    const ScoreReport report = ScoreEstimate(truth, ToEstimatedPositions(result.inventory));
+    SweepRow row;
+    row.trial = trial.index;
+    row.trials_total = config.trials();
+    row.cell = trial.cell;
+    row.repeat = trial.repeat;
+    row.params = trial.assignment;
+    row.seed = trial.seed;
+    row.method = method;
+    row.keypoints = options.keypoints;
+    row.pnp = options.pnp;
+    row.frames = static_cast<int>(frames.size());
+    row.frames_with_pose = result.frames_with_pose;
+    row.codes = static_cast<int>(report.codes.size());
+    row.located = report.errors.count;
+    for (const CodeScore& code : report.codes) {
+      if (!code.mahalanobis2) continue;
+      ++row.with_covariance;
+      row.inside_95 += *code.mahalanobis2 <= kChiSquare3Dof95;
+    }
+    row.mean_m = report.errors.mean;
+    row.sd_m = report.errors.sd;
+    row.median_m = report.errors.median;
+    row.max_m = report.errors.max;
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+std::vector<int> ShardTrials(const SweepConfig& config, int k, int n) {
+  std::vector<int> mine;
+  for (int t = k - 1; t < config.trials(); t += n) mine.push_back(t);
+  return mine;
+}
+
+void CheckSweepScene(const SweepConfig& config) {
+  const TrialSpec first = MakeTrial(config, 0);
+  ParseSceneYaml(TrialSceneYaml(config, first), config.scene, first.seed);
+}
+
+SweepShard RunSweepShard(const SweepConfig& config, int k, int n, const TrialFramesFactory& frames, int jobs,
+                         bool quiet) {
+  SweepShard shard;
+  shard.trials = ShardTrials(config, k, n);
+  Progress progress("sweep " + std::to_string(k) + "/" + std::to_string(n), static_cast<int64_t>(shard.trials.size()),
+                    quiet);
+  const auto start = std::chrono::steady_clock::now();
+  for (const int t : shard.trials) {
+    for (const SweepRow& row : RunSweepTrial(config, MakeTrial(config, t), frames, jobs)) {
+      shard.lines += SweepRowJson(row).dump() + "\n";
+    }
+    progress.Advance();
+  }
+  progress.Finish();
+  shard.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return shard;
+}
+
+std::string ShardFileName(int k, int n) { return "shard-" + std::to_string(k) + "-of-" + std::to_string(n) + ".jsonl"; }
+
+}  // namespace yardstick

@@ -1,0 +1,77 @@
+#pragma once
+
+// One Monte Carlo trial of a sweep (docs/design/sweeps.md): the trial's scene rendered in memory, one
+// detection pass, the estimator once per setting of the config, each scored against the
+// scene's own markers. The frames come from a factory the caller injects (the app hands in the
+// OSMesa renderer), so eval needs no GL.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/frame_source.h"
+#include "core/json_io.h"
+#include "estimator/pose/pnp.h"
+#include "eval/sweep_config.h"
+
+namespace yardstick {
+
+struct Scene;
+
+// The frames of a trial's scene.
+using TrialFramesFactory = std::function<std::unique_ptr<FrameSource>(const Scene& scene)>;
+
+// One row of a shard file: a trial under one estimator setting.
+struct SweepRow {
+  int trial = 0;
+  int trials_total = 0;
+  int cell = 0;
+  int repeat = 0;
+  std::vector<std::pair<std::string, std::string>> params;  // the cell's grid values
+  uint64_t seed = 0;
+  std::string method;  // "paper" or a preset of `estimate --method`
+  KeypointSet keypoints = KeypointSet::kDataZone;
+  PnpMethod pnp = PnpMethod::kIppe;
+  int frames = 0;
+  int frames_with_pose = 0;
+  int codes = 0;
+  int located = 0;
+  int with_covariance = 0;  // located codes with a covariance
+  int inside_95 = 0;        // ... whose true error lies inside their 95% ellipsoid
+  double mean_m = 0.0;
+  double sd_m = 0.0;
+  double median_m = 0.0;
+  double max_m = 0.0;
+};
+
+// The shard file's JSON object of a row (the keys `sweep merge` reads).
+Json SweepRowJson(const SweepRow& row);
+
+// The trial's rows: the paper's method per keypoint set x solver of the config, then each other
+// method once. `jobs` threads detect; the back half runs on one thread per setting.
+std::vector<SweepRow> RunSweepTrial(const SweepConfig& config, const TrialSpec& trial, const TrialFramesFactory& frames,
+                                    int jobs);
+
+// The trial indices of shard k of n (1-based): index % n == k - 1.
+std::vector<int> ShardTrials(const SweepConfig& config, int k, int n);
+
+// Parses the first trial's scene, so a bad scene or override fails before any output or work.
+void CheckSweepScene(const SweepConfig& config);
+
+// Shard k of n run whole: its trials in index order, the lines of its shard file (a row per line)
+// and the wall time.
+struct SweepShard {
+  std::vector<int> trials;
+  std::string lines;
+  double seconds = 0.0;
+};
+SweepShard RunSweepShard(const SweepConfig& config, int k, int n, const TrialFramesFactory& frames, int jobs,
+                         bool quiet);
+
+// "shard-K-of-N.jsonl", the shard's file in SWEEP_DIR/shards/.
+std::string ShardFileName(int k, int n);
+
+}  // namespace yardstick
