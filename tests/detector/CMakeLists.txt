@@ -12,3 +12,10 @@ yardstick_add_test(onnx_segmenter_test
   SOURCES onnx_segmenter_test.cc
   LIBS yardstick::detector yardstick::eval yardstick::core opencv_core opencv_imgproc opencv_imgcodecs)
 add_dependencies(onnx_segmenter_test yardstick)
+
+# OpenFrames: exactly one source, a camera for video and images.
+yardstick_add_test(frame_sources_test SOURCES frame_sources_test.cc LIBS yardstick::detector yardstick::core)
+# DetectAll on in-memory frames: header, frame order, a code in the right frame.
+yardstick_add_test(detect_all_test
+  SOURCES detect_all_test.cc
+  LIBS yardstick::detector yardstick::renderer yardstick::core opencv_core opencv_imgproc)

@@ -15,3 +15,8 @@ yardstick_add_test(estimator_test
     site_map_test.cc
     triangulation_test.cc
   LIBS yardstick::testing yardstick::estimator yardstick::core)
+
+# ParsePnpMethodList: `--pnp LIST`, empty items skipped, bad solvers named.
+yardstick_add_test(pnp_method_list_test SOURCES pnp_method_list_test.cc LIBS yardstick::estimator yardstick::core)
+# EstimateSummary: the counts `estimate` prints, the schema line only when it applies.
+yardstick_add_test(estimate_summary_test SOURCES estimate_summary_test.cc LIBS yardstick::estimator yardstick::core)

@@ -26,3 +26,8 @@ if(TARGET yardstick::renderer_gl)
     LIBS yardstick::core opencv_core)
   add_dependencies(ablation_cli_test yardstick)
 endif()
+
+# ScoreReportJson and ScoreTable: `eval score`'s file and table.
+yardstick_add_test(score_report_test SOURCES score_report_test.cc LIBS yardstick::eval yardstick::core)
+# The report folders' file lists against the single writers.
+yardstick_add_test(report_files_test SOURCES report_files_test.cc LIBS yardstick::eval yardstick::core)
