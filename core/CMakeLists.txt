@@ -1,5 +1,7 @@
 add_library(yardstick_core
   atomic_write.cc
+  signal_cleanup.cc
+  output_guard.cc
   camera.cc
   coco.cc
   data_dir.cc

@@ -7,13 +7,27 @@
 
 namespace yardstick {
 
+// `path` made absolute and normalised, without a trailing slash ("run/" is the folder run).
+std::filesystem::path AbsoluteOutputPath(const std::filesystem::path& path);
+
+// Refuses (InputError naming `flag` and the path) an output file path that exists and is not
+// a regular file, after following symlinks: a device, FIFO, socket or folder is never replaced.
+// An empty path passes (an output not asked for).
+void CheckOutputFile(const std::filesystem::path& path, std::string_view flag);
+
 // Writes `bytes` to a temporary sibling and renames it onto `path`, so readers never see a
-// half-written file. Throws InputError when the folder cannot be written.
+// half-written file. A symlink is written through: its final target is replaced, the link kept.
+// Throws InputError when the folder cannot be written or `path` is not a regular file
+// (CheckOutputFile).
 void WriteFileAtomic(const std::filesystem::path& path, std::string_view bytes);
 
-// An output folder built under a temporary sibling name and renamed into place by Commit():
-// a failed or interrupted command leaves nothing at `final_path`. Without `overwrite`, an
-// existing non-empty folder is refused; with it, the old folder is replaced only on Commit.
+// An output folder built under a temporary sibling ".NAME.partial-HOST-PID" and renamed into
+// place by Commit(): a failed or interrupted command (SIGINT, SIGTERM: core/signal_cleanup.h)
+// leaves nothing at `final_path`, and staging folders of dead processes of this host are
+// cleared at the next start. An exclusive lock on ".NAME.lock" is held from construction to
+// destruction, so a second writer to the same folder is refused (InputError). Without
+// `overwrite`, an existing non-empty folder is refused, at construction and again right before
+// the final rename; with it, the old folder is replaced only on Commit.
 class StagedDirectory {
  public:
   StagedDirectory(std::filesystem::path final_path, bool overwrite);
@@ -27,7 +41,17 @@ class StagedDirectory {
   void Commit();
 
  private:
+  struct Lock {
+    int fd = -1;
+    std::filesystem::path path;
+    ~Lock();
+  };
+  void AcquireLock();
+
   std::filesystem::path final_path_;
+  std::filesystem::path absolute_;
+  bool overwrite_ = false;
+  Lock lock_;
   std::filesystem::path staging_path_;
   bool committed_ = false;
 };
