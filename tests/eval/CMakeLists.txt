@@ -31,3 +31,9 @@ endif()
 yardstick_add_test(score_report_test SOURCES score_report_test.cc LIBS yardstick::eval yardstick::core)
 # The report folders' file lists against the single writers.
 yardstick_add_test(report_files_test SOURCES report_files_test.cc LIBS yardstick::eval yardstick::core)
+# The sweep's rows, shard partition and trial runner on blank frames from a fake factory.
+yardstick_add_test(sweep_trial_test
+  SOURCES sweep_trial_test.cc
+  LIBS yardstick::eval yardstick::renderer yardstick::core opencv_core)
+# ReadShardRows and SweepSummaryTable: `sweep merge`'s input and table.
+yardstick_add_test(sweep_results_io_test SOURCES sweep_results_io_test.cc LIBS yardstick::eval yardstick::core)
