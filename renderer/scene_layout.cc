@@ -221,10 +221,19 @@ void LayoutSpec::Check() const {
   }
 }
 
-std::vector<InventoryObject> GenerateLayout(const LayoutSpec& spec, uint64_t layout_seed,
-                                            const std::vector<InventoryObject>& occupied,
-                                            const std::vector<MarkerSpec>& keep_clear) {
-  spec.Check();
+namespace {
+
+// Why one pass of the layout failed: the object it could not place.
+struct LayoutFailure {
+  int object = 0;  // 1-based
+  int codes = 0;
+  int tries = 0;
+};
+
+// One pass: objects placed one by one, each from its own stream of `layout_seed`. Returns
+// false (and where it stuck) when an object finds no free spot in its tries.
+bool TryLayout(const LayoutSpec& spec, uint64_t layout_seed, const std::vector<InventoryObject>& occupied,
+               const std::vector<MarkerSpec>& keep_clear, std::vector<InventoryObject>* out, LayoutFailure* failure) {
   const int total_codes = spec.codes < 0 ? spec.count : spec.codes;
   const double sheet = SheetSide(spec.code_side_m);
   const double pitch = sheet + spec.code_gap_m;
@@ -318,14 +327,39 @@ std::vector<InventoryObject> GenerateLayout(const LayoutSpec& spec, uint64_t lay
       done = true;
     }
     if (!done) {
-      throw InputError(
-          "inventory: cannot place object " + std::to_string(k + 1) + " of count = " + std::to_string(spec.count) +
-          " (with its " + std::to_string(codes_here) + " codes) in the region after " +
-          std::to_string(attempts_per_object) +
-          " tries; enlarge inventory.region, reduce inventory.count or inventory.min_gap_m, or enlarge the faces");
+      *failure = {k + 1, codes_here, attempts_per_object};
+      return false;
     }
   }
-  return objects;
+  *out = std::move(objects);
+  return true;
+}
+
+}  // namespace
+
+uint64_t LayoutRestartSeed(uint64_t layout_seed, int restart) {
+  return restart == 0 ? layout_seed : ItemSeed(layout_seed, "layout_restart", static_cast<uint64_t>(restart));
+}
+
+std::vector<InventoryObject> GenerateLayout(const LayoutSpec& spec, uint64_t layout_seed,
+                                            const std::vector<InventoryObject>& occupied,
+                                            const std::vector<MarkerSpec>& keep_clear) {
+  spec.Check();
+  // Placing one by one can paint itself into a corner (early objects leave no room for the
+  // last); a whole new pass from a derived seed gets out of it. Pass 0 is the layout seed
+  // itself, so every yard that lays out in one pass stays as it was.
+  std::vector<InventoryObject> objects;
+  LayoutFailure failure;
+  for (int restart = 0; restart <= kLayoutRestarts; ++restart) {
+    if (TryLayout(spec, LayoutRestartSeed(layout_seed, restart), occupied, keep_clear, &objects, &failure))
+      return objects;
+  }
+  throw InputError("inventory: the scene is too crowded for its region: object " + std::to_string(failure.object) +
+                   " of count = " + std::to_string(spec.count) + " (with its " + std::to_string(failure.codes) +
+                   " codes) found no free place in " + std::to_string(failure.tries) + " tries, in each of " +
+                   std::to_string(kLayoutRestarts + 1) +
+                   " whole layouts; enlarge inventory.region, reduce inventory.count or inventory.min_gap_m, or "
+                   "enlarge the faces");
 }
 
 }  // namespace yardstick

@@ -92,9 +92,17 @@ struct LayoutSpec {
   void Check() const;
 };
 
-// Draws the yard from MakeItemRng(layout_seed, "layout", k). `occupied` objects (placed
-// explicitly) and `keep_clear` markers (ground codes) are avoided. Throws InputError when the
-// region cannot hold the objects or a face cannot hold its codes.
+// Whole layouts tried after the first fails, before the scene is called too crowded.
+inline constexpr int kLayoutRestarts = 32;
+
+// The seed of layout pass `restart`: the layout seed itself for pass 0, then derived ones.
+uint64_t LayoutRestartSeed(uint64_t layout_seed, int restart);
+
+// Draws the yard from MakeItemRng(LayoutRestartSeed(layout_seed, r), "layout", k): pass r = 0
+// first, and when an object finds no free place in its tries, the whole yard again from pass
+// r + 1 (up to kLayoutRestarts). `occupied` objects (placed explicitly) and `keep_clear`
+// markers (ground codes) are avoided. Throws InputError ("too crowded for its region") when
+// no pass places every object.
 std::vector<InventoryObject> GenerateLayout(const LayoutSpec& spec, uint64_t layout_seed,
                                             const std::vector<InventoryObject>& occupied,
                                             const std::vector<MarkerSpec>& keep_clear);

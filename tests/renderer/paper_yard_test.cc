@@ -54,6 +54,19 @@ TEST(PaperYardTest, EveryInventoryCodeIsCoVisibleWithTheGroundCode) {
 
 // scenes/paper_yard_references.yaml: four floor references and one upright, each readable in a
 // useful share of the flight (docs/design/best-estimator.md measures --all-references on it).
+// A Monte Carlo user sweeps seeds: the default yard lays out for every one (no rendering).
+TEST(PaperYardTest, LaysOutForSeeds0To99) {
+  const std::filesystem::path scene_file = std::filesystem::path(YARDSTICK_SOURCE_DIR) / "scenes" / "paper_yard.yaml";
+  for (uint64_t seed = 0; seed < 100; ++seed) {
+    try {
+      const Scene scene = LoadSceneFile(scene_file, seed);
+      EXPECT_EQ(scene.objects.size(), 10u) << "seed " << seed;
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "seed " << seed << ": " << e.what();
+    }
+  }
+}
+
 TEST(PaperYardTest, ReferencesSceneShowsEveryReference) {
   const Scene scene =
       LoadSceneFile(std::filesystem::path(YARDSTICK_SOURCE_DIR) / "scenes" / "paper_yard_references.yaml", 3);

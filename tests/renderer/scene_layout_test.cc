@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include <Eigen/Geometry>
 
@@ -116,6 +117,28 @@ TEST(SceneLayoutTest, RefusesWhatCannotBeBuilt) {
   spec = Yard();
   spec.item_prefix = "AN-ITEM-PREFIX-FAR-TOO-LONG-";
   EXPECT_THROW(GenerateLayout(spec, 1, {}, {}), InputError);
+}
+
+TEST(SceneLayoutTest, ATooCrowdedRegionFailsAfterItsRestartsSayingSo) {
+  LayoutSpec spec = Yard();
+  spec.count = 200;  // 200 objects of 0.5 m or more on a ring 0.6 m wide and 16 m round
+  spec.codes = -1;
+  spec.max_attempts = 2000;
+  try {
+    GenerateLayout(spec, 1, {}, {});
+    FAIL() << "200 objects fit the ring";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("too crowded for its region"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(std::to_string(kLayoutRestarts + 1) + " whole layouts"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(SceneLayoutTest, RestartsOnlyWhereThePassFromTheLayoutSeedFails) {
+  EXPECT_EQ(LayoutRestartSeed(3, 0), 3u);
+  EXPECT_NE(LayoutRestartSeed(3, 1), 3u);
+  EXPECT_NE(LayoutRestartSeed(3, 1), LayoutRestartSeed(3, 2));
+  EXPECT_EQ(LayoutRestartSeed(3, 2), LayoutRestartSeed(3, 2));
 }
 
 }  // namespace

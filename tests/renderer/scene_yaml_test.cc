@@ -245,7 +245,7 @@ TEST_F(SceneYamlTest, OverfullRegionIsBadInput) {
   region: {shape: rect, x: [3, 4], y: [0, 1]}
 )";
   const std::string message = ErrorOf(text);
-  EXPECT_NE(message.find("cannot place object"), std::string::npos) << message;
+  EXPECT_NE(message.find("too crowded for its region"), std::string::npos) << message;
   EXPECT_NE(message.find("scene.yaml:"), std::string::npos) << message;
 }
 
