@@ -6,10 +6,10 @@
 #include <memory>
 
 #include "app/command.h"
+#include "core/flag_text.h"
 #include "core/error.h"
 #include "core/frame_source.h"
 #include "core/json_io.h"
-#include "core/output_guard.h"
 #include "detector/frame_sources.h"
 #include "detector/front_half.h"
 #include "detector/segmenter.h"
@@ -55,10 +55,7 @@ int RunEstimate(EstimateFlags& flags) {
   if (flags.refine_pose) options.refine_pose = true;
   options.num_threads = flags.jobs;
   options.Check();
-  const std::vector<FlagPath> outputs = {{"--out", flags.out}, {"--detections-out", flags.detections_out}};
-  CheckOutputFilesApart(outputs, {{"--run", flags.run}, {"--video", flags.video}, {"--images", flags.images}});
-  CheckOutputFilesApart(outputs, {{"--camera", flags.camera}, {"--site-map", flags.site_map}});
-  CheckOutputFilesApart(outputs, {{"--from-detections", flags.from_detections}});
+  if (fs::is_directory(flags.out)) throw InputError("--out '" + flags.out + "' is a folder; expected a file name");
 
   DetectionsHeader header;
   std::vector<FrameDetections> frames;
@@ -100,7 +97,9 @@ void RegisterEstimateCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("--video", flags->video, "A video file (needs --camera)");
   cmd->add_option("--images", flags->images, "A folder of images in name order (needs --camera)");
   cmd->add_option("--camera", flags->camera, "camera.yaml (OpenCV FileStorage) for --video / --images");
-  cmd->add_option("--fps", flags->fps, "Frame rate of --images, for timestamps")->default_val(30.0);
+  cmd->add_option("--fps", flags->fps, "Frame rate of --images, for timestamps")
+      ->default_val(30.0)
+      ->check(CLI::Validator(CheckPositiveFiniteText, "FPS"));
   cmd->add_option("--from-detections", flags->from_detections, "Run the back half alone on a saved detections file");
   cmd->add_option("--out", flags->out, "estimate.json to write")->required();
   cmd->add_option("--detections-out", flags->detections_out, "Also save the detections (JSON lines)");

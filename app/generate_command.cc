@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "app/command.h"
+#include "core/flag_text.h"
 #include "core/error.h"
 #include "generator/dataset_writer.h"
 
@@ -58,7 +59,9 @@ void RegisterGenerateCommand(CLI::App& app, CommandAction& action) {
   auto* split =
       cmd->add_option("--split", flags->split, "Images per split as TRAIN,VAL,TEST")->default_str("4000,1000,1000");
   count->excludes(split);
-  cmd->add_option("--seed", flags->options.seed, "Seed for everything random")->default_val(0);
+  cmd->add_option("--seed", flags->options.seed, "Seed for everything random")
+      ->default_val(0)
+      ->check(CLI::Validator(CheckSeedText, "SEED"));
   cmd->add_option("--size", g.image_size, "Image side in pixels")->default_val(640);
   cmd->add_option("--backgrounds", flags->backgrounds,
                   "Folder of background images (any depth; a Places365 folder works). Default: Debian's "

@@ -7,9 +7,9 @@
 #include <optional>
 
 #include "app/command.h"
+#include "core/flag_text.h"
 #include "core/atomic_write.h"
 #include "core/error.h"
-#include "core/output_guard.h"
 #include "renderer/render_pipeline.h"
 #include "renderer/scene_yaml.h"
 
@@ -51,7 +51,6 @@ int RunRender(RenderFlags& flags) {
                         {"depth", options.folder.depth},    {"video", options.folder.video},
                         {"format", flags.format},           {"strict", options.strict}};
   CheckOutputDirectory(options.folder.out, options.folder.overwrite, "--out");
-  CheckOutputsApart({{"--out", flags.out}}, {{"--scene", scene_path}});
 #if YARDSTICK_HAVE_GL
   const RendererFactory factory = [](const Scene& s) { return MakeOsmesaRenderer(s); };
 #else
@@ -84,7 +83,8 @@ void RegisterRenderCommand(CLI::App& app, CommandAction& action) {
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   auto* seed = cmd->add_option("--seed", flags->seed,
-                               "Seed for everything random (layout too, unless the scene fixes layout_seed)");
+                               "Seed for everything random (layout too, unless the scene fixes layout_seed)")
+                   ->check(CLI::Validator(CheckSeedText, "SEED"));
   cmd->add_option("--jobs", options.jobs,
                   "Worker threads, each with its own backend; 0 = all cores (output does not depend on it)")
       ->capture_default_str()

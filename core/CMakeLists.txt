@@ -5,6 +5,7 @@ add_library(yardstick_core
   camera.cc
   coco.cc
   data_dir.cc
+  flag_text.cc
   geometry.cc
   image_io.cc
   image_list.cc

@@ -149,21 +149,39 @@ Scene ParseSceneYaml(const std::string& text, const fs::path& source, std::optio
 
   YamlMapReader t = top.Map("trajectory");
   const TrajectorySpec trajectory = ParseTrajectory(t);
-  scene.trajectory = BuildTrajectoryKeyframes(trajectory, scene.layout_seed);
+  try {
+    scene.trajectory = BuildTrajectoryKeyframes(trajectory, scene.layout_seed);
+  } catch (const InputError& e) {
+    throw InputError(YamlWhere(source, t.node().Mark()) + ": " + e.what());
+  }
   const double duration = scene.trajectory.back().time_s - scene.trajectory.front().time_s;
 
   if (top.Has("frames")) {
     scene.frame_count = top.Int("frames", 0);
     if (scene.frame_count < 1)
       top.Fail(top.Get("frames"), "frames", std::to_string(scene.frame_count), "must be at least 1");
+    if (scene.frame_count > kMaxSceneFrames) {
+      top.Fail(top.Get("frames"), "frames", std::to_string(scene.frame_count),
+               "must be at most " + std::to_string(kMaxSceneFrames));
+    }
   } else {
-    scene.frame_count = std::max(1, static_cast<int>(std::floor(duration * scene.fps + 1e-9)));
+    const double frames = std::floor(duration * scene.fps + 1e-9);
+    if (!(frames <= kMaxSceneFrames)) {
+      top.Fail(top.Get("trajectory"), "trajectory", YamlNumberText(duration) + " s",
+               "at fps = " + YamlNumberText(scene.fps) + " gives " + YamlNumberText(frames) +
+                   " frames, more than the " + std::to_string(kMaxSceneFrames) +
+                   " a scene may have; shorten the flight or give frames");
+    }
+    scene.frame_count = std::max(1, static_cast<int>(frames));
   }
   top.Finish();
   return scene;
 }
 
 Scene LoadSceneFile(const fs::path& path, std::optional<uint64_t> seed) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec))
+    throw InputError("scene file '" + path.string() + "' is a folder; give a scene file (YAML) inside it");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("cannot read scene file '" + path.string() + "'");
   std::stringstream text;

@@ -13,6 +13,9 @@
 
 namespace yardstick {
 
+// The most frames a scene may produce (given as `frames` or from the flight's duration and fps).
+inline constexpr int kMaxSceneFrames = 1'000'000;
+
 // Parses and resolves a scene: generates the inventory layout and the flight. `seed` is
 // `render --seed` (the file's `seed` or 0 when unset); it seeds the layout unless the file
 // fixes `layout_seed`. Throws InputError naming the file, line, field and value of what is

@@ -16,12 +16,27 @@ MarkerSpec ParseGroundCode(YamlMapReader& g, size_t index) {
   GroundPayload payload;
   payload.id = g.String("code_id", std::to_string(index));
   const Eigen::Vector3d position = g.Vec<3>("position", Eigen::Vector3d::Zero());
+  // Ranges checked in metres before rounding to the payload's integers, which would overflow
+  // (and then be reported against another field).
+  const double max_abs_m = kMaxAbsCoordinateMm / 1000.0;
+  for (int axis = 0; axis < 3; ++axis) {
+    if (!(std::abs(position[axis]) <= max_abs_m)) {
+      g.Fail(g.Get("position"), g.Field("position") + "[" + std::to_string(axis) + "]", YamlNumberText(position[axis]),
+             "a ground code's position must lie within +-" + YamlNumberText(max_abs_m) + " m (its payload's range)");
+    }
+  }
   payload.x_mm = std::llround(position.x() * 1000.0);
   payload.y_mm = std::llround(position.y() * 1000.0);
   payload.z_mm = std::llround(position.z() * 1000.0);
   const double yaw = g.Double("yaw_deg", 0.0);
+  if (!(std::abs(yaw) <= 1e6))
+    g.Fail(g.Get("yaw_deg"), g.Field("yaw_deg"), YamlNumberText(yaw), "must lie within +-1e6 degrees");
   payload.yaw_deg = static_cast<int>(((std::lround(yaw) % 360) + 360) % 360);
   const double side = g.Positive("side_m", 0.2);
+  if (!(side >= 0.0005 && side < 9.9995)) {
+    g.Fail(g.Get("side_m"), g.Field("side_m"), YamlNumberText(side),
+           "a ground code's side must round to 1-9999 mm (its payload's range)");
+  }
   payload.side_mm = static_cast<int>(std::lround(side * 1000.0));
   MarkerSpec marker;
   marker.kind = MarkerKind::kGround;

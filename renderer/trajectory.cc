@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <functional>
 #include <numbers>
@@ -35,8 +36,19 @@ Pose PoseFromAxes(const Eigen::Vector3d& position, const Eigen::Vector3d& x, con
   throw InputError("trajectory." + field + " = " + text + ": " + why);
 }
 
+// A pass whose look_at lies on its path (a line through it, an orbit about it at its height)
+// passes through it: bad input, not a failure of the renderer.
+Pose LookAtOnPass(const Eigen::Vector3d& position, const Eigen::Vector3d& look_at) {
+  if ((look_at - position).norm() < 1e-9) {
+    throw InputError("trajectory.look_at = [" + std::to_string(look_at.x()) + ", " + std::to_string(look_at.y()) +
+                     ", " + std::to_string(look_at.z()) +
+                     "]: the camera passes through it, so it cannot look at it; move look_at off the flight path");
+  }
+  return LookAtPose(position, look_at);
+}
+
 Pose Aim(const AimSpec& aim, const Eigen::Vector3d& position, const Eigen::Vector3d& travel) {
-  if (aim.look_at) return LookAtPose(position, *aim.look_at);
+  if (aim.look_at) return LookAtOnPass(position, *aim.look_at);
   double yaw = 0.0;
   if (aim.yaw_deg) {
     yaw = *aim.yaw_deg * kDegToRad;
@@ -48,7 +60,15 @@ Pose Aim(const AimSpec& aim, const Eigen::Vector3d& position, const Eigen::Vecto
 
 // Samples a pass given as a function of time at the keyframe rate (end included).
 std::vector<TrajectoryKeyframe> Sample(double duration_s, double rate_hz, const std::function<Pose(double)>& pose_at) {
-  const int intervals = std::max(1, static_cast<int>(std::ceil(duration_s * rate_hz - 1e-9)));
+  const double wanted = std::ceil(duration_s * rate_hz - 1e-9);
+  if (!(wanted < kMaxTrajectoryKeyframes)) {
+    char text[160];
+    std::snprintf(text, sizeof(text), "trajectory: a %.6g s flight at keyframe_rate_hz = %.6g needs %.6g keyframes",
+                  duration_s, rate_hz, wanted + 1);
+    throw InputError(std::string(text) + ", more than the " + std::to_string(kMaxTrajectoryKeyframes) +
+                     " a scene may have; shorten the flight, raise speed_mps or lower keyframe_rate_hz");
+  }
+  const int intervals = std::max(1, static_cast<int>(wanted));
   std::vector<TrajectoryKeyframe> keyframes;
   keyframes.reserve(static_cast<size_t>(intervals) + 1);
   for (int k = 0; k <= intervals; ++k) {
@@ -229,6 +249,12 @@ void TrajectorySpec::Check() const {
       if (!(x_range[1] > x_range[0])) Bad("x_range[1]", x_range[1], "must exceed x_range[0]");
       if (!(y_range[1] >= y_range[0])) Bad("y_range[1]", y_range[1], "must not be below y_range[0]");
       if (!(lane_spacing_m > 0.0)) Bad("lane_spacing_m", lane_spacing_m, "must be positive");
+      if (!std::isfinite(x_range[0]) || !std::isfinite(x_range[1])) Bad("x_range", x_range[0], "must be finite");
+      if (!std::isfinite(y_range[0]) || !std::isfinite(y_range[1])) Bad("y_range", y_range[0], "must be finite");
+      if (!((y_range[1] - y_range[0]) / lane_spacing_m < kMaxLawnmowerLanes)) {
+        Bad("lane_spacing_m", lane_spacing_m,
+            "gives more than " + std::to_string(kMaxLawnmowerLanes) + " lanes over y_range; widen the lanes");
+      }
       break;
   }
 }
@@ -263,7 +289,7 @@ std::vector<TrajectoryKeyframe> BuildTrajectoryKeyframes(const TrajectorySpec& s
         const Eigen::Vector2d radial(std::cos(angle), std::sin(angle));
         const Eigen::Vector2d xy = spec.centre + spec.radius_m * radial;
         const Eigen::Vector3d position(xy.x(), xy.y(), spec.altitude_m);
-        if (spec.aim.look_at) return LookAtPose(position, *spec.aim.look_at);
+        if (spec.aim.look_at) return LookAtOnPass(position, *spec.aim.look_at);
         const Eigen::Vector2d target = spec.centre - spec.look_across_m * radial;
         return LookAtPose(position, Eigen::Vector3d(target.x(), target.y(), spec.look_at_height_m));
       });

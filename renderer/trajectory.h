@@ -92,6 +92,11 @@ struct TrajectorySpec {
   void Check() const;
 };
 
+// Bounds on what a scene's flight may produce (docs/reference/scene-format.md), so a typo in a
+// range or a lane spacing is a message, not gigabytes of keyframes.
+inline constexpr int kMaxTrajectoryKeyframes = 1'000'000;
+inline constexpr int kMaxLawnmowerLanes = 10'000;
+
 // Resolves a trajectory spec into keyframes (jitter drawn from MakeItemRng(seed,
 // "trajectory", k)). Deterministic.
 std::vector<TrajectoryKeyframe> BuildTrajectoryKeyframes(const TrajectorySpec& spec, uint64_t seed);

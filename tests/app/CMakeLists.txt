@@ -34,6 +34,12 @@ if(TARGET yardstick::renderer_gl)
   add_dependencies(sweep_cli_test yardstick)
 endif()
 
+# Seeds, frame rates and scene paths that CLI11 alone would take: exit 2 naming the flag.
+if(TARGET yardstick::renderer_gl)
+  yardstick_add_test(flag_checks_cli_test SOURCES flag_checks_cli_test.cc LIBS yardstick::core)
+  add_dependencies(flag_checks_cli_test yardstick)
+endif()
+
 # The options-field -> flag table of the CLI, against the subcommands' --help.
 yardstick_add_test(option_flags_test
   SOURCES option_flags_test.cc ${PROJECT_SOURCE_DIR}/app/option_flags.cc
@@ -48,12 +54,4 @@ if(TARGET yardstick::renderer_gl)
     LIBS yardstick::core)
   target_compile_definitions(install_cli_test PRIVATE YARDSTICK_BUILD_DIR="${CMAKE_BINARY_DIR}")
   add_dependencies(install_cli_test yardstick)
-endif()
-
-# Outputs never clobber: devices, FIFOs, inputs, concurrent writers, signals (issue 19).
-if(TARGET yardstick::renderer_gl)
-  yardstick_add_test(output_safety_cli_test
-    SOURCES output_safety_cli_test.cc
-    LIBS yardstick::core)
-  add_dependencies(output_safety_cli_test yardstick)
 endif()

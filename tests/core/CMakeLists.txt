@@ -13,5 +13,7 @@ yardstick_add_test(data_dir_test SOURCES data_dir_test.cc LIBS yardstick::core)
 yardstick_add_test(subprocess_test SOURCES subprocess_test.cc LIBS yardstick::core)
 # StringPrintf: snprintf's formats, no truncation.
 yardstick_add_test(string_printf_test SOURCES string_printf_test.cc LIBS yardstick::core)
+# Seeds and rates as typed on the command line (core/flag_text).
+yardstick_add_test(flag_text_test SOURCES flag_text_test.cc LIBS yardstick::core)
 # Outputs that would replace or delete an input or each other (core/output_guard).
 yardstick_add_test(output_guard_test SOURCES output_guard_test.cc LIBS yardstick::core)

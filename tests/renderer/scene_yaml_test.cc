@@ -95,6 +95,74 @@ TEST_F(SceneYamlTest, GroundPoseIsThePayloads) {
   EXPECT_NEAR(scene.markers[0].T_world_marker.linear()(1, 0), 1.0, 1e-12);  // x axis along +y at yaw 90
 }
 
+// The trajectory of kMinimal replaced by `trajectory` (a block of its own).
+std::string WithTrajectory(const std::string& trajectory) {
+  std::string text = kMinimal;
+  return text.substr(0, text.find("trajectory:")) + trajectory;
+}
+
+TEST_F(SceneYamlTest, ALookAtTheFlightPassesThroughIsBadInputNamingIt) {
+  // A line through its look_at, and an orbit about its look_at at its own height.
+  for (const char* trajectory :
+       {"trajectory:\n  type: line\n  from: [-1, 0, 1]\n  to: [1, 0, 1]\n  duration_s: 1\n  look_at: [-1, 0, 1]\n",
+        "trajectory:\n  type: orbit\n  radius_m: 0\n  altitude_m: 1\n  duration_s: 1\n  look_at: [0, 0, 1]\n"}) {
+    const std::string message = ErrorOf(WithTrajectory(trajectory));  // InputError: exit 2, not 3
+    EXPECT_NE(message.find("trajectory.look_at"), std::string::npos) << message;
+    EXPECT_NE(message.find("scene.yaml:"), std::string::npos) << message;
+  }
+}
+
+TEST_F(SceneYamlTest, AFlightTooLargeToSampleIsRefusedWithAMessage) {
+  // +-1e6 m with 1 mm lanes: two billion lanes.
+  std::string message = ErrorOf(WithTrajectory(
+      "trajectory:\n  type: lawnmower\n  x_range: [-1e6, 1e6]\n  y_range: [-1e6, 1e6]\n  lane_spacing_m: 0.001\n"
+      "  altitude_m: 10\n  speed_mps: 5\n"));
+  EXPECT_NE(message.find("trajectory.lane_spacing_m = 0.001"), std::string::npos) << message;
+  EXPECT_NE(message.find("10000 lanes"), std::string::npos) << message;
+  // Few lanes, but a flight of 4e6 s at 10 keyframes a second.
+  message = ErrorOf(
+      WithTrajectory("trajectory:\n  type: lawnmower\n  x_range: [-1e6, 1e6]\n  y_range: [0, 1]\n  lane_spacing_m: 1\n"
+                     "  altitude_m: 10\n  speed_mps: 1\n"));
+  EXPECT_NE(message.find("keyframes"), std::string::npos) << message;
+  EXPECT_NE(message.find("1000000"), std::string::npos) << message;
+  // Keyframes that fit, frames that do not: 200,000 s at 30 fps.
+  message =
+      ErrorOf(WithTrajectory("trajectory:\n  type: line\n  from: [-1, 0, 1]\n  to: [1, 0, 1]\n  duration_s: 200000\n"
+                             "  keyframe_rate_hz: 1\n  look_at: [0, 5, 0]\n"));
+  EXPECT_NE(message.find("frames"), std::string::npos) << message;
+  std::string text = kMinimal;
+  text.insert(text.find("trajectory:"), "frames: 2000000\n");
+  message = ErrorOf(text);
+  EXPECT_NE(message.find("frames = 2000000: must be at most 1000000"), std::string::npos) << message;
+}
+
+TEST_F(SceneYamlTest, AGroundCodeOutsideItsPayloadsRangeNamesTheField) {
+  std::string text = kMinimal;
+  text.replace(text.find("  - position: [0, 0, 0]"), 23, "  - position: [0, 0, 0]\n    side_m: 1e12");
+  std::string message = ErrorOf(text);
+  EXPECT_NE(message.find("ground_codes[0].side_m = 1000000000000"), std::string::npos) << message;
+  text = kMinimal;
+  text.replace(text.find("  - position: [0, 0, 0]"), 23, "  - position: [1e20, 0, 0]");
+  message = ErrorOf(text);
+  EXPECT_NE(message.find("ground_codes[0].position[0] = 1e+20"), std::string::npos) << message;
+}
+
+TEST_F(SceneYamlTest, DuplicateMarkerIdsAreRefusedNamingTheId) {
+  std::string text = kMinimal;
+  text.replace(text.find("      - item: \"BOX-1\""), 21, "      - item: \"BOX-1\"\n        id: G0");
+  const std::string message = ErrorOf(text);
+  EXPECT_NE(message.find("id = 'G0': marker ids must be unique"), std::string::npos) << message;
+}
+
+TEST_F(SceneYamlTest, AFolderIsNotASceneFile) {
+  try {
+    LoadSceneFile(dir_);
+    FAIL() << "a folder loaded as a scene";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a folder"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(SceneYamlTest, YamlSyntaxErrorNamesLine) {
   const std::string message = ErrorOf("name: x\ncamera: {width: 320\ntrajectory: [\n");
   EXPECT_NE(message.find("scene.yaml:"), std::string::npos) << message;
