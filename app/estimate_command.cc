@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/frame_source.h"
 #include "core/json_io.h"
+#include "core/output_guard.h"
 #include "detector/frame_sources.h"
 #include "detector/front_half.h"
 #include "detector/segmenter.h"
@@ -55,7 +56,10 @@ int RunEstimate(EstimateFlags& flags) {
   if (flags.refine_pose) options.refine_pose = true;
   options.num_threads = flags.jobs;
   options.Check();
-  if (fs::is_directory(flags.out)) throw InputError("--out '" + flags.out + "' is a folder; expected a file name");
+  const std::vector<FlagPath> outputs = {{"--out", flags.out}, {"--detections-out", flags.detections_out}};
+  CheckOutputFilesApart(outputs, {{"--run", flags.run}, {"--video", flags.video}, {"--images", flags.images}});
+  CheckOutputFilesApart(outputs, {{"--camera", flags.camera}, {"--site-map", flags.site_map}});
+  CheckOutputFilesApart(outputs, {{"--from-detections", flags.from_detections}});
 
   DetectionsHeader header;
   std::vector<FrameDetections> frames;

@@ -6,6 +6,7 @@
 #include "app/command.h"
 #include "core/atomic_write.h"
 #include "core/error.h"
+#include "core/output_guard.h"
 #include "detector/segmenter.h"
 #include "estimator/detections_io.h"
 #include "eval/report_files.h"
@@ -20,6 +21,7 @@ struct ScoreFlags {
 };
 
 int RunScore(const ScoreFlags& flags) {
+  CheckOutputFilesApart({{"--out", flags.out}}, {{"--run", flags.run}, {"--estimate", flags.estimate}});
   const std::vector<TruthMarker> truth = ReadRunTruth(flags.run);
   const std::vector<EstimatedPosition> estimate = ReadEstimatedPositions(flags.estimate);
   const ScoreReport report = ScoreEstimate(truth, estimate);
@@ -40,6 +42,7 @@ int RunAblationCommand(AblationFlags& flags) {
   flags.options.pnp = ParsePnpMethodList(flags.pnp);
   flags.options.Check();
   CheckOutputDirectory(flags.out, flags.overwrite, "--out");
+  for (const std::string& run : flags.runs) CheckOutputsApart({{"--out", flags.out}}, {{"--run", run}});
   const std::vector<AblationRun> runs =
       DetectAblationRuns({flags.runs.begin(), flags.runs.end()}, flags.segmenter, flags.jobs, flags.quiet);
   std::vector<OutputFile> detections;
@@ -70,6 +73,7 @@ int RunSegmentationCommand(const SegmentationFlags& flags) {
   options.quiet = flags.quiet;
   options.Check();
   CheckOutputDirectory(flags.out, flags.overwrite, "--out");
+  CheckOutputsApart({{"--out", flags.out}}, {{"--dataset", flags.dataset}, {"--run", flags.run}});
   const bool run = !flags.run.empty();
   const std::string source = run ? flags.run : flags.dataset;
   // The oracle reads <folder>/masks/NNNNNN.png: a run's instance masks or a split's masks.

@@ -10,6 +10,7 @@
 #include "core/flag_text.h"
 #include "core/atomic_write.h"
 #include "core/error.h"
+#include "core/output_guard.h"
 #include "renderer/render_pipeline.h"
 #include "renderer/scene_yaml.h"
 
@@ -51,6 +52,7 @@ int RunRender(RenderFlags& flags) {
                         {"depth", options.folder.depth},    {"video", options.folder.video},
                         {"format", flags.format},           {"strict", options.strict}};
   CheckOutputDirectory(options.folder.out, options.folder.overwrite, "--out");
+  CheckOutputsApart({{"--out", flags.out}}, {{"--scene", scene_path}});
 #if YARDSTICK_HAVE_GL
   const RendererFactory factory = [](const Scene& s) { return MakeOsmesaRenderer(s); };
 #else

@@ -55,3 +55,11 @@ if(TARGET yardstick::renderer_gl)
   target_compile_definitions(install_cli_test PRIVATE YARDSTICK_BUILD_DIR="${CMAKE_BINARY_DIR}")
   add_dependencies(install_cli_test yardstick)
 endif()
+
+# Outputs never clobber: devices, FIFOs, inputs, concurrent writers, signals (issue 19).
+if(TARGET yardstick::renderer_gl)
+  yardstick_add_test(output_safety_cli_test
+    SOURCES output_safety_cli_test.cc
+    LIBS yardstick::core)
+  add_dependencies(output_safety_cli_test yardstick)
+endif()
