@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <fstream>
 #include <sstream>
 
 #include "core/error.h"
@@ -63,6 +64,7 @@ SweepConfig LoadSweepConfig(const fs::path& path) {
       if (!value.IsScalar())
         overrides.Fail(value, overrides.Field(key), YamlValueText(value), "expected one plain value");
       config.scene_overrides.emplace_back(key, value.Scalar());
+      config.overrides_where.push_back(YamlWhere(path, value.Mark()));
     }
   }
   YamlMapReader grid = top.Map("grid");
@@ -72,6 +74,9 @@ SweepConfig LoadSweepConfig(const fs::path& path) {
     SweepAxis axis;
     axis.path = key;
     axis.values = grid.Scalars(key);
+    const YAML::Node node = grid.Get(key);
+    for (size_t i = 0; i < axis.values.size(); ++i)
+      axis.where.push_back(YamlWhere(path, (node.IsSequence() ? node[i] : node).Mark()));
     config.grid.push_back(axis);
   }
   if (top.Has("estimator")) {
@@ -143,6 +148,52 @@ std::string TrialSceneYaml(const SweepConfig& config, const TrialSpec& trial) {
   YAML::Emitter out;
   out << scene;
   return std::string(out.c_str()) + "\n";
+}
+
+namespace {
+
+// A scene's message without its "FILE:LINE:COL: " (lines of a text the sweep made, not a file).
+std::string WithoutPlace(const std::string& message, const fs::path& scene) {
+  const std::string prefix = scene.string() + ":";
+  if (message.compare(0, prefix.size(), prefix) != 0) return message;
+  const size_t colon = message.find(": ", prefix.size());
+  return colon == std::string::npos ? message : message.substr(colon + 2);
+}
+
+// The refusal of the scene with the overrides and `values` set, or "".
+std::string SceneRefusal(const SweepConfig& config, const std::vector<std::pair<std::string, std::string>>& values,
+                         const SceneTextParser& parse) {
+  TrialSpec trial = MakeTrial(config, 0);
+  trial.assignment = values;
+  try {
+    parse(TrialSceneYaml(config, trial), trial.seed);
+  } catch (const InputError& e) {
+    return WithoutPlace(e.what(), config.scene);
+  }
+  return "";
+}
+
+}  // namespace
+
+void CheckSweepValues(const SweepConfig& config, const SceneTextParser& parse) {
+  const std::string scene = "the scene '" + config.scene.string() + "' refuses ";
+  if (const std::string why = SceneRefusal(config, {}, parse); !why.empty()) {
+    // The scene file itself, where it fails alone, is the place to point at.
+    std::ifstream in(config.scene, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    parse(text.str(), MakeTrial(config, 0).seed);
+    const std::string where = config.overrides_where.empty() ? config.source.string() : config.overrides_where[0];
+    throw InputError(where + ": scene_overrides: " + scene + "them: " + why);
+  }
+  for (const SweepAxis& axis : config.grid) {
+    for (size_t i = 0; i < axis.values.size(); ++i) {
+      if (const std::string why = SceneRefusal(config, {{axis.path, axis.values[i]}}, parse); !why.empty()) {
+        throw InputError(axis.where[i] + ": " + IndexedField("grid." + axis.path, i) + " = '" + axis.values[i] +
+                         "': " + scene + "it: " + why);
+      }
+    }
+  }
 }
 
 std::pair<int, int> ParseShard(const std::string& text) {

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -16,6 +17,7 @@ namespace yardstick {
 struct SweepAxis {
   std::string path;
   std::vector<std::string> values;  // YAML scalars, set as text into the scene
+  std::vector<std::string> where;   // "FILE:LINE:COL" of each value in the sweep file
 };
 
 struct SweepConfig {
@@ -25,6 +27,7 @@ struct SweepConfig {
   std::filesystem::path scene;
   int trials_per_cell = 1;
   std::vector<std::pair<std::string, std::string>> scene_overrides;  // every trial
+  std::vector<std::string> overrides_where;                          // "FILE:LINE:COL" of each
   std::vector<SweepAxis> grid;
   std::string segmenter = "classical";
   std::vector<KeypointSet> keypoints = {KeypointSet::kDataZone};
@@ -52,6 +55,13 @@ TrialSpec MakeTrial(const SweepConfig& config, int index);
 
 // The scene file's text with the overrides and the trial's assignment applied.
 std::string TrialSceneYaml(const SweepConfig& config, const TrialSpec& trial);
+
+// Checks the scene against every value the sweep sets, each alone (with the overrides), before
+// any trial runs: `parse` parses a scene's text and throws InputError. A refusal is reported at
+// the value's place in the sweep file (the scene text with the values set has no file of its
+// own); a scene that fails without any value keeps its own file and line.
+using SceneTextParser = std::function<void(const std::string& scene_yaml, uint64_t seed)>;
+void CheckSweepValues(const SweepConfig& config, const SceneTextParser& parse);
 
 // `--shard K/N` (1-based): trials with index % N == K - 1. Throws InputError when malformed
 // or out of range.

@@ -103,7 +103,9 @@ MergedSweep MergeSweepRows(std::vector<Json> rows) {
     for (const Json* r : members) {
       located += r->at("located").get<int>();
       codes += r->at("codes").get<int>();
-      if (r->at("located").get<int>() > 0) means.push_back(r->at("mean_m").get<double>());
+      // A trial that located nothing has no error (null): it counts in located_fraction only.
+      if (r->at("located").get<int>() > 0 && r->at("mean_m").is_number())
+        means.push_back(r->at("mean_m").get<double>());
       // Coverage only when every trial of the cell counts it: a partial sum would be a wrong share.
       counts_coverage = counts_coverage && r->contains("with_covariance") && r->contains("inside_95");
       if (counts_coverage) {
@@ -130,6 +132,11 @@ MergedSweep MergeSweepRows(std::vector<Json> rows) {
                  {"p5_m", Quantile(sorted, 0.05)},
                  {"p95_m", Quantile(sorted, 0.95)},
                  {"ci95_m", {stats.mean - half_ci, stats.mean + half_ci}}};
+    if (means.empty()) {
+      // No trial of the cell located a code: no error to average (0 would read as perfect).
+      for (const char* figure : {"mean_of_mean_error_m", "sd_m", "median_m", "p5_m", "p95_m", "ci95_m"})
+        cell[figure] = nullptr;
+    }
     if (counts_coverage) {
       cell["with_covariance"] = with_covariance;
       cell["inside_95"] = inside_95;
@@ -176,12 +183,17 @@ std::string SweepSummaryTable(const Json& summary) {
     const std::string coverage =
         has_coverage ? std::to_string(static_cast<int>(std::lround(100.0 * cell["coverage_95"].get<double>()))) + "%"
                      : "-";
-    table += StringPrintf("%-6d %-40s %-6s %-9s %-6s %7d %9.1f%% %10.4f   [%.4f, %.4f] %10s\n", cell["cell"].get<int>(),
-                          cell["params"].dump().c_str(), cell.value("method", std::string("paper")).c_str(),
-                          cell["keypoints"].get<std::string>().c_str(), cell["pnp"].get<std::string>().c_str(),
-                          cell["trials"].get<int>(), 100.0 * cell["located_fraction"].get<double>(),
-                          cell["mean_of_mean_error_m"].get<double>(), cell["ci95_m"][0].get<double>(),
-                          cell["ci95_m"][1].get<double>(), coverage.c_str());
+    const std::string prefix =
+        StringPrintf("%-6d %-40s %-6s %-9s %-6s %7d %9.1f%% ", cell["cell"].get<int>(), cell["params"].dump().c_str(),
+                     cell.value("method", std::string("paper")).c_str(), cell["keypoints"].get<std::string>().c_str(),
+                     cell["pnp"].get<std::string>().c_str(), cell["trials"].get<int>(),
+                     100.0 * cell["located_fraction"].get<double>());
+    if (!cell["mean_of_mean_error_m"].is_number()) {
+      table += prefix + StringPrintf("%10s   %-16s %10s\n", "-", "[-]", coverage.c_str());
+      continue;
+    }
+    table += prefix + StringPrintf("%10.4f   [%.4f, %.4f] %10s\n", cell["mean_of_mean_error_m"].get<double>(),
+                                   cell["ci95_m"][0].get<double>(), cell["ci95_m"][1].get<double>(), coverage.c_str());
   }
   return table;
 }

@@ -71,10 +71,11 @@ Json SweepRowJson(const SweepRow& row) {
           {"located", row.located},
           {"with_covariance", row.with_covariance},
           {"inside_95", row.inside_95},
-          {"mean_m", row.mean_m},
-          {"sd_m", row.sd_m},
-          {"median_m", row.median_m},
-          {"max_m", row.max_m}};
+          // null, not 0 (a perfect score), when the trial located nothing: there is no error.
+          {"mean_m", row.located > 0 ? Json(row.mean_m) : Json(nullptr)},
+          {"sd_m", row.located > 0 ? Json(row.sd_m) : Json(nullptr)},
+          {"median_m", row.located > 0 ? Json(row.median_m) : Json(nullptr)},
+          {"max_m", row.located > 0 ? Json(row.max_m) : Json(nullptr)}};
 }
 
 std::vector<SweepRow> RunSweepTrial(const SweepConfig& config, const TrialSpec& trial,
@@ -134,6 +135,7 @@ std::vector<int> ShardTrials(const SweepConfig& config, int k, int n) {
 }
 
 void CheckSweepScene(const SweepConfig& config) {
+  CheckSweepValues(config, [&](const std::string& text, uint64_t seed) { ParseSceneYaml(text, config.scene, seed); });
   const TrialSpec first = MakeTrial(config, 0);
   ParseSceneYaml(TrialSceneYaml(config, first), config.scene, first.seed);
 }

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "eval/sweep_trial.h"
 
 namespace fs = std::filesystem;
 
@@ -111,6 +112,35 @@ TEST_F(SweepConfigTest, AMissingSceneIsNamed) {
         << e.what();
   }
   EXPECT_THROW(LoadSweepConfig(root_ / "absent.yaml"), InputError);
+}
+
+// A grid value the scene refuses is reported at its place in the sweep file, not at a line of
+// the scene text the sweep made (which no file has).
+TEST_F(SweepConfigTest, AValueTheSceneRefusesIsNamedInTheSweepFile) {
+  const fs::path path = Write("grid:\n  camera.fps: [30, fast]\n");
+  const SweepConfig config = LoadSweepConfig(path);
+  try {
+    CheckSweepScene(config);
+    FAIL() << "camera.fps = fast was accepted";
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.rfind(path.string() + ":3:20: grid.camera.fps[1] = 'fast': the scene '", 0), 0u) << message;
+    EXPECT_NE(message.find("camera.fps = 'fast'"), std::string::npos) << message;
+  }
+  // A scene that fails by itself keeps its own file and line.
+  const fs::path scene = root_ / "bad_scene.yaml";
+  std::ofstream(scene) << "name: x\nbogus: 1\n";
+  std::ofstream(path) << "scene: " << scene.string() << "\ngrid:\n  camera.fps: [30]\n";
+  try {
+    CheckSweepScene(LoadSweepConfig(path));
+    FAIL() << "a bad scene was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(scene.string() + ":", 0), 0u) << e.what();
+  }
+  // Values the scene takes pass.
+  std::ofstream(path) << "scene: " << YARDSTICK_SOURCE_DIR
+                      << "/scenes/test_estimate.yaml\ngrid:\n  camera.fps: [30, 15]\n";
+  EXPECT_NO_THROW(CheckSweepScene(LoadSweepConfig(path)));
 }
 
 }  // namespace

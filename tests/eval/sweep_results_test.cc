@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "eval/sweep_trial.h"
 
 namespace yardstick {
 namespace {
@@ -171,6 +172,41 @@ TEST(SweepResultsTest, RowsWithoutMethodMergeAsThePapers) {
   // Old rows and new best rows of the same sweep merge side by side.
   for (int t = 0; t < kTrials; ++t) rows.push_back(Row(t, "best", 0.005, 5, 5, 5));
   EXPECT_EQ(MergeSweepRows(rows).summary.at("cells").size(), 4u);
+}
+
+// A trial that locates nothing has no error: null in its row, skipped by the aggregates, and a
+// cell where no trial located anything reports null, never 0 (a perfect score).
+TEST(SweepResultsTest, NothingLocatedIsNullNotAPerfectScore) {
+  std::vector<Json> rows;
+  for (int t = 0; t < kTrials; ++t) {
+    Json row = Row(t, "paper", 0.0, t == 1 ? 3 : 0);
+    if (t == 1) row.update(Json{{"mean_m", 0.02}, {"sd_m", 0.01}, {"median_m", 0.02}, {"max_m", 0.03}});
+    if (t != 1) row.update(Json{{"mean_m", nullptr}, {"sd_m", nullptr}, {"median_m", nullptr}, {"max_m", nullptr}});
+    rows.push_back(row);
+  }
+  const Json summary = MergeSweepRows(rows).summary;
+  const Json& some = Cell(summary, 0, "paper");  // trials 0 (nothing) and 1 (3 codes)
+  EXPECT_EQ(some.at("trials_with_estimates"), 1);
+  EXPECT_DOUBLE_EQ(some.at("mean_of_mean_error_m").get<double>(), 0.02);
+  const Json& none = Cell(summary, 1, "paper");  // trials 2 and 3: nothing located
+  EXPECT_EQ(none.at("trials_with_estimates"), 0);
+  EXPECT_DOUBLE_EQ(none.at("located_fraction").get<double>(), 0.0);
+  for (const char* figure : {"mean_of_mean_error_m", "sd_m", "median_m", "p5_m", "p95_m", "ci95_m"})
+    EXPECT_TRUE(none.at(figure).is_null()) << figure << " = " << none.at(figure).dump();
+  const std::string table = SweepSummaryTable(summary);
+  EXPECT_NE(table.find("[-]"), std::string::npos) << table;
+}
+
+TEST(SweepResultsTest, ARowThatLocatedNothingHasNullErrors) {
+  SweepRow row;
+  row.codes = 5;
+  row.located = 0;
+  const Json json = SweepRowJson(row);
+  for (const char* figure : {"mean_m", "sd_m", "median_m", "max_m"})
+    EXPECT_TRUE(json.at(figure).is_null()) << figure << " = " << json.at(figure).dump();
+  row.located = 2;
+  row.mean_m = 0.01;
+  EXPECT_DOUBLE_EQ(SweepRowJson(row).at("mean_m").get<double>(), 0.01);
 }
 
 TEST(SweepResultsTest, BadRowsAreBadInput) {
