@@ -10,6 +10,7 @@ add_library(yardstick_core
   image_io.cc
   image_list.cc
   json_fields.cc
+  input_file.cc
   json_io.cc
   marker_geometry.cc
   parallel_for.cc

@@ -2,12 +2,14 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
 #include "core/atomic_write.h"
 #include "core/distortion.h"
 #include "core/error.h"
+#include "core/input_file.h"
 
 namespace yardstick {
 
@@ -69,8 +71,7 @@ void CameraModel::Check() const {
 }
 
 CameraModel ReadCameraYaml(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError("cannot read camera file '" + path.string() + "'");
+  CheckInputFile(path, InputKind::kCameraYaml);
   cv::FileStorage fs;
   try {
     if (!fs.open(path.string(), cv::FileStorage::READ))
@@ -98,17 +99,28 @@ CameraModel ReadCameraYaml(const std::filesystem::path& path) {
     camera.fy = k.at<double>(1, 1);
     camera.cx = k.at<double>(0, 2);
     camera.cy = k.at<double>(1, 2);
+    // Required: a file that forgot its lens must not pass for a pinhole camera. No distortion
+    // is said outright, by an empty list or by zeros (what WriteCameraYaml writes).
     cv::FileNode dist = fs["distortion_coefficients"];
-    if (!dist.empty()) {
-      dist >> d;
-      if (d.total() != 4 && d.total() != 5) {
-        throw InputError("camera file '" + path.string() + "': distortion_coefficients must hold 4 or 5 values, got " +
-                         std::to_string(d.total()));
-      }
-      d.convertTo(d, CV_64F);
-      for (size_t i = 0; i < d.total(); ++i) camera.distortion[i] = d.at<double>(static_cast<int>(i));
+    if (dist.empty()) {
+      throw InputError("camera file '" + path.string() +
+                       "': missing field 'distortion_coefficients' (k1 k2 p1 p2 [k3]; [] for none)");
     }
-
+    std::vector<double> coefficients;
+    if (dist.isSeq()) {
+      dist >> coefficients;  // a plain list
+    } else {
+      dist >> d;  // an opencv-matrix, as WriteCameraYaml writes
+      if (!d.empty()) {
+        d.convertTo(d, CV_64F);
+        coefficients.assign(d.begin<double>(), d.end<double>());
+      }
+    }
+    if (coefficients.size() != 0 && coefficients.size() != 4 && coefficients.size() != 5) {
+      throw InputError("camera file '" + path.string() + "': distortion_coefficients must hold 4 or 5 values, got " +
+                       std::to_string(coefficients.size()));
+    }
+    for (size_t i = 0; i < coefficients.size(); ++i) camera.distortion[i] = coefficients[i];
   } catch (const cv::Exception& e) {
     // FileStorage asserts on a field of the wrong shape (a list where a map is expected).
     throw InputError("camera file '" + path.string() + "' is malformed: " + e.err);

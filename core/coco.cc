@@ -100,7 +100,7 @@ std::vector<CocoImage> CocoImagesFromJson(const Json& coco, const std::string& f
 }
 
 std::vector<CocoImage> ReadCocoAnnotations(const std::filesystem::path& path) {
-  return CocoImagesFromJson(ReadJsonFile(path), path.string());
+  return CocoImagesFromJson(ReadJsonFile(path, InputKind::kCocoJson), path.string());
 }
 
 }  // namespace yardstick

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <memory>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -15,10 +16,38 @@
 
 #include "core/atomic_write.h"
 #include "core/error.h"
+#include "core/input_file.h"
 
 namespace yardstick {
 
+namespace {
+
+[[noreturn]] void ThrowTooLarge(const std::filesystem::path& path, uint64_t width, uint64_t height) {
+  throw InputError("image '" + path.string() + "' claims " + std::to_string(width) + " x " + std::to_string(height) +
+                   " pixels, over the cap of " + std::to_string(kMaxImagePixels) + " (16384 x 16384)");
+}
+
+uint32_t BigEndian32(const unsigned char* p) {
+  return uint32_t{p[0]} << 24 | uint32_t{p[1]} << 16 | uint32_t{p[2]} << 8 | uint32_t{p[3]};
+}
+
+}  // namespace
+
+void CheckImageFile(const std::filesystem::path& path) {
+  CheckInputFile(path, InputKind::kImage);
+  // A PNG opens with its 8-byte signature and then the IHDR chunk: length, "IHDR", width, height.
+  unsigned char head[24] = {};
+  std::ifstream in(path, std::ios::binary);
+  in.read(reinterpret_cast<char*>(head), sizeof(head));
+  static constexpr unsigned char kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+  if (in.gcount() != sizeof(head) || std::memcmp(head, kPng, 8) != 0 || std::memcmp(head + 12, "IHDR", 4) != 0) return;
+  const uint64_t width = BigEndian32(head + 16);
+  const uint64_t height = BigEndian32(head + 20);
+  if (width * height > kMaxImagePixels) ThrowTooLarge(path, width, height);
+}
+
 cv::Mat ReadImageBgr8(const std::filesystem::path& path) {
+  CheckImageFile(path);
   auto input = OIIO::ImageInput::open(path.string());
   if (!input) {
     throw InputError("cannot read image '" + path.string() + "': " + OIIO::geterror());
@@ -26,6 +55,10 @@ cv::Mat ReadImageBgr8(const std::filesystem::path& path) {
   const OIIO::ImageSpec& spec = input->spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) {
     throw InputError("image '" + path.string() + "' is empty");
+  }
+  // Every format: the header is read, no pixel yet.
+  if (static_cast<uint64_t>(spec.width) * static_cast<uint64_t>(spec.height) > kMaxImagePixels) {
+    ThrowTooLarge(path, static_cast<uint64_t>(spec.width), static_cast<uint64_t>(spec.height));
   }
   cv::Mat pixels(spec.height, spec.width, CV_8UC(spec.nchannels));
   const bool ok = input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, pixels.data);

@@ -11,6 +11,14 @@ class Mat;
 
 namespace yardstick {
 
+// The most pixels an image we read may hold: 16384 x 16384, the largest camera (CameraModel::Check).
+inline constexpr uint64_t kMaxImagePixels = uint64_t{16384} * 16384;
+
+// Before decoding: throws InputError naming the file when it is not a regular file, is over the
+// image file cap (core/input_file.h) or its header claims more than kMaxImagePixels (a PNG's
+// IHDR is read directly; a decoder would allocate the claimed size first).
+void CheckImageFile(const std::filesystem::path& path);
+
 // Reads any format OpenImageIO knows (PNG, JPEG, TIFF, WebP, EXR, ...) as 8-bit BGR.
 // Throws InputError naming the file when it cannot be read.
 cv::Mat ReadImageBgr8(const std::filesystem::path& path);

@@ -12,10 +12,16 @@ namespace yardstick {
 namespace {
 
 template <typename Iterator>
-void Collect(Iterator it, std::error_code& ec, std::vector<fs::path>* paths) {
+void Collect(const fs::path& folder, Iterator it, std::error_code& ec, std::vector<fs::path>* paths) {
   for (const Iterator end; !ec && it != end; it.increment(ec)) {
     std::error_code type_ec;
     if (it->is_regular_file(type_ec) && IsImageFileName(it->path())) paths->push_back(it->path());
+    // A link loop named like an image is a frame nobody can read: dropping it would renumber
+    // the frames after it.
+    if (type_ec == std::errc::too_many_symbolic_link_levels && IsImageFileName(it->path())) {
+      throw InputError("folder '" + folder.string() + "': '" + it->path().filename().string() +
+                       "' is a symbolic link loop");
+    }
   }
 }
 
@@ -25,9 +31,10 @@ std::vector<fs::path> ListImageFiles(const fs::path& folder, ImageListing listin
   std::vector<fs::path> paths;
   std::error_code ec;
   if (listing == ImageListing::kRecursive) {
-    Collect(fs::recursive_directory_iterator(folder, fs::directory_options::skip_permission_denied, ec), ec, &paths);
+    Collect(folder, fs::recursive_directory_iterator(folder, fs::directory_options::skip_permission_denied, ec), ec,
+            &paths);
   } else {
-    Collect(fs::directory_iterator(folder, ec), ec, &paths);
+    Collect(folder, fs::directory_iterator(folder, ec), ec, &paths);
   }
   if (ec) throw InputError("cannot list folder '" + folder.string() + "': " + ec.message());
   std::sort(paths.begin(), paths.end());

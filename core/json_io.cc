@@ -1,8 +1,5 @@
 #include "core/json_io.h"
 
-#include <fstream>
-#include <sstream>
-
 #include "core/atomic_write.h"
 #include "core/error.h"
 
@@ -18,13 +15,10 @@ void WriteJsonAtomic(const std::filesystem::path& path, const Json& json, int in
   WriteFileAtomic(path, DumpJson(json, indent));
 }
 
-Json ReadJsonFile(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("cannot read '" + path.string() + "'");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
+Json ReadJsonFile(const std::filesystem::path& path, InputKind kind) {
+  const std::string text = ReadInputFile(path, kind);
   try {
-    return Json::parse(buffer.str());
+    return Json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError("'" + path.string() + "' is not valid JSON (byte " + std::to_string(e.byte) + "): " + e.what());
   } catch (const nlohmann::json::exception& e) {

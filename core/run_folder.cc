@@ -7,6 +7,8 @@
 #include <unordered_set>
 
 #include "core/error.h"
+#include "core/image_list.h"
+#include "core/input_file.h"
 #include "core/json_fields.h"
 
 namespace fs = std::filesystem;
@@ -56,9 +58,10 @@ std::string QuotedPath(const fs::path& path) {
   return quoted;
 }
 
+// Existence only: the readers' CheckInputFile refuses a FIFO or device by name, and a cap.
 void RequireFile(const fs::path& path, const fs::path& root) {
   std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) {
+  if (!fs::exists(path, ec)) {
     throw InputError("run folder '" + root.string() + "': " + path.filename().string() + " is missing");
   }
 }
@@ -197,6 +200,7 @@ std::vector<MarkerRecord> RunFolder::ReadMarkers() const {
 std::vector<FrameRecord> RunFolder::ReadFrameRecords() const {
   const fs::path path = paths_.frames_jsonl();
   RequireFile(path, root());
+  CheckInputFile(path, InputKind::kJsonLines);
   const std::string file = QuotedPath(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("cannot read " + file);
@@ -218,14 +222,44 @@ std::vector<FrameRecord> RunFolder::ReadFrameRecords() const {
 }
 
 std::vector<TumPose> RunFolder::ReadTruthTrajectory() const {
-  RequireFile(paths_.groundtruth_txt(), root());
-  return ReadTumFile(paths_.groundtruth_txt());
+  const fs::path path = paths_.groundtruth_txt();
+  RequireFile(path, root());
+  CheckInputFile(path, InputKind::kTrajectory);
+  std::vector<TumPose> poses = ReadTumFile(path);
+  // Frame i's truth is line i: a short file would leave the last frames without a pose.
+  const size_t frames = FrameImages().size();
+  if (poses.size() < frames) {
+    throw InputError(QuotedPath(path) + " holds " + std::to_string(poses.size()) + " poses but " +
+                     QuotedPath(paths_.frames_dir()) + " holds " + std::to_string(frames) +
+                     " frames: one pose a frame is needed");
+  }
+  return poses;
 }
 
 std::vector<TumPose> RunFolder::ReadTruthTrajectoryIfAny() const {
   std::error_code ec;
-  if (!fs::is_regular_file(paths_.groundtruth_txt(), ec)) return {};
-  return ReadTumFile(paths_.groundtruth_txt());
+  if (!fs::exists(paths_.groundtruth_txt(), ec)) return {};
+  return ReadTruthTrajectory();
+}
+
+std::vector<fs::path> RunFolder::FrameImages() const {
+  const fs::path dir = paths_.frames_dir();
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return {};
+  std::vector<fs::path> frames = ListImageFiles(dir);
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const std::string expected = IndexedFileName(static_cast<int>(i), "");
+    if (frames[i].stem() == expected) continue;
+    // Sorted names: the first that is not frame i shows frame i missing, a duplicate or a stray.
+    if (i > 0 && frames[i].stem() == frames[i - 1].stem()) {
+      throw InputError(QuotedPath(dir) + " holds frame " + frames[i].stem().string() +
+                       " twice: " + QuotedPath(frames[i - 1]) + " and " + QuotedPath(frames[i]));
+    }
+    throw InputError(QuotedPath(dir) + ": frame " + QuotedPath(dir / (expected + frames[i].extension().string())) +
+                     " is missing (next is " + QuotedPath(frames[i].filename()) +
+                     "); frames are numbered 000000 to N-1 without a gap");
+  }
+  return frames;
 }
 
 double RunFolder::ReadFrameRate() const {

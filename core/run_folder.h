@@ -108,9 +108,15 @@ class RunFolder {
   CameraModel ReadCamera() const;
   std::vector<MarkerRecord> ReadMarkers() const;
   std::vector<FrameRecord> ReadFrameRecords() const;  // in file order; blank lines skipped
+  // Throws when it holds fewer poses than frames/ holds frames (naming both counts).
   std::vector<TumPose> ReadTruthTrajectory() const;
-  // Empty when there is no groundtruth.txt (a folder of real video); a malformed one still throws.
+  // Empty when there is no groundtruth.txt (a folder of real video); a malformed or short one
+  // still throws.
   std::vector<TumPose> ReadTruthTrajectoryIfAny() const;
+  // The frames under frames/, in order: they must be named 000000..N-1 without a gap (a missing
+  // frame would renumber the later ones), one image file each; InputError naming the first
+  // missing or stray file. Empty when there is no frames/ folder.
+  std::vector<std::filesystem::path> FrameImages() const;
   // manifest.json's "fps" when it holds one, else 30. (`render` writes none, so readers of the
   // frames have always timed them at 30 fps; the true rate is in scene.yaml and groundtruth.txt.)
   double ReadFrameRate() const;

@@ -3,18 +3,56 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
+#include <set>
 
 #include "core/error.h"
+#include "core/input_file.h"
 
 namespace fs = std::filesystem;
 
 namespace yardstick {
 
+namespace {
+
+// yaml-cpp keeps the first of two equal keys and drops the second without a word; a scene
+// whose second `camera:` silently loses is worse than one that does not load. The walk is
+// capped in depth and in nodes: an alias to its own ancestor (`&a [*a]`) makes yaml-cpp's tree a
+// cycle, and nested aliases ("billion laughs") make it exponentially large.
+class DuplicateKeyCheck {
+ public:
+  explicit DuplicateKeyCheck(const fs::path& source) : source_(source) {}
+
+  void Walk(const YAML::Node& node, int depth) {
+    if (depth > 256 || ++visited_ > (size_t{1} << 24)) {
+      throw InputError(YamlWhere(source_, node.Mark()) +
+                       ": nested deeper than 256 levels or expanding past 16 M nodes (aliases to aliases?)");
+    }
+    if (node.IsSequence()) {
+      for (const YAML::Node& item : node) Walk(item, depth + 1);
+    } else if (node.IsMap()) {
+      std::set<std::string> keys;
+      for (auto it = node.begin(); it != node.end(); ++it) {
+        if (it->first.IsScalar() && !keys.insert(it->first.Scalar()).second) {
+          throw InputError(YamlWhere(source_, it->first.Mark()) + ": duplicate key '" + it->first.Scalar() +
+                           "' (a key may appear once in a map)");
+        }
+        Walk(it->second, depth + 1);
+      }
+    }
+  }
+
+ private:
+  const fs::path& source_;
+  size_t visited_ = 0;
+};
+
+}  // namespace
+
 YAML::Node LoadYamlText(const std::string& text, const fs::path& source) {
   try {
-    return YAML::Load(text);
+    YAML::Node root = YAML::Load(text);
+    DuplicateKeyCheck(source).Walk(root, 0);
+    return root;
   } catch (const YAML::ParserException& e) {
     throw InputError(YamlWhere(source, e.mark) + ": YAML syntax error: " + e.msg);
   } catch (const YAML::Exception& e) {
@@ -22,13 +60,7 @@ YAML::Node LoadYamlText(const std::string& text, const fs::path& source) {
   }
 }
 
-YAML::Node LoadYamlFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("cannot read '" + path.string() + "'");
-  std::stringstream text;
-  text << in.rdbuf();
-  return LoadYamlText(text.str(), path);
-}
+YAML::Node LoadYamlFile(const fs::path& path) { return LoadYamlText(ReadInputFile(path, InputKind::kYaml), path); }
 
 std::string YamlWhere(const fs::path& file, const YAML::Mark& mark) {
   std::string where = file.string();

@@ -14,6 +14,8 @@ add_library(yardstick_detector
   quad_fit.cc
 )
 add_library(yardstick::detector ALIAS yardstick_detector)
+# OpenSSL's libcrypto: the SHA-256 of a model's ONNX file against its sidecar (onnx_segmenter).
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 target_link_libraries(yardstick_detector
   PUBLIC yardstick::core opencv_core
-  PRIVATE opencv_imgproc opencv_imgcodecs opencv_calib3d opencv_videoio opencv_dnn)
+  PRIVATE opencv_imgproc opencv_imgcodecs opencv_calib3d opencv_videoio opencv_dnn OpenSSL::Crypto)

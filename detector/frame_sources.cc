@@ -26,7 +26,12 @@ class ImageListSource final : public FrameSource {
   bool Next(Frame* frame) override {
     if (next_ >= paths_.size()) return false;
     const fs::path& path = paths_[next_];
-    frame->image = cv::imread(path.string(), cv::IMREAD_COLOR);
+    CheckImageFile(path);  // before imread, which would allocate what a forged header claims
+    try {
+      frame->image = cv::imread(path.string(), cv::IMREAD_COLOR);
+    } catch (const cv::Exception& e) {
+      throw InputError("cannot read frame '" + path.string() + "': " + e.err);
+    }
     if (frame->image.empty()) throw InputError("cannot read frame '" + path.string() + "'");
     if (frame->image.cols != camera_.width || frame->image.rows != camera_.height) {
       throw InputError("frame '" + path.string() + "' is " + std::to_string(frame->image.cols) + "x" +
@@ -96,9 +101,8 @@ std::unique_ptr<FrameSource> OpenRunFolderFrames(const fs::path& run_dir) {
   if (!fs::is_directory(run_dir, ec)) throw InputError("--run '" + run_dir.string() + "' is not a folder");
   const RunFolder run(run_dir);
   const CameraModel camera = run.ReadCamera();
-  const fs::path frames_dir = run.paths().frames_dir();
-  const std::vector<fs::path> frames =
-      fs::is_directory(frames_dir, ec) ? ListImageFiles(frames_dir) : std::vector<fs::path>();
+  // Numbered 000000..N-1 without a gap: frame i's truth is line i of groundtruth.txt.
+  const std::vector<fs::path> frames = run.FrameImages();
   if (frames.empty()) throw InputError("--run '" + run_dir.string() + "': frames/ holds no image");
   return std::make_unique<ImageListSource>(frames, camera, run.ReadFrameRate(), "run:" + run_dir.string());
 }

@@ -1,14 +1,19 @@
 #include "detector/onnx_segmenter.h"
 
+#include <algorithm>
 #include <fstream>
 #include <iterator>
 #include <mutex>
+#include <stdexcept>
 #include <vector>
 
 #include <opencv2/dnn.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <openssl/evp.h>
+
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/json_io.h"
 #include "detector/dihedral_views.h"
 
@@ -62,14 +67,44 @@ std::string Text(const Json& object, const char* key, const fs::path& file, cons
   return v.get<std::string>();
 }
 
+// SHA-256 of `bytes` as 64 lower-case hex digits (OpenSSL's EVP).
+std::string Sha256Hex(const std::vector<char>& bytes) {
+  unsigned char digest[EVP_MAX_MD_SIZE];
+  unsigned int length = 0;
+  if (EVP_Digest(bytes.data(), bytes.size(), digest, &length, EVP_sha256(), nullptr) != 1 || length != 32)
+    throw std::runtime_error("OpenSSL could not compute a SHA-256");
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string hex;
+  for (unsigned int i = 0; i < length; ++i) {
+    hex.push_back(kHex[digest[i] >> 4]);
+    hex.push_back(kHex[digest[i] & 15]);
+  }
+  return hex;
+}
+
+bool IsSha256Hex(const std::string& text) {
+  return text.size() == 64 &&
+         std::all_of(text.begin(), text.end(), [](char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'); });
+}
+
 class OnnxSegmenter final : public Segmenter {
  public:
   explicit OnnxSegmenter(OnnxSegmenterOptions options) : options_(std::move(options)) {
     options_.Check();
+    CheckInputFile(options_.onnx_path, InputKind::kModel);
     std::ifstream in(options_.onnx_path, std::ios::binary);
     if (!in) throw InputError(options_.name + ": cannot read '" + options_.onnx_path.string() + "'");
     model_.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     if (model_.empty()) throw InputError(options_.name + ": '" + options_.onnx_path.string() + "' is empty");
+    // Once a load, over the bytes cv::dnn is given (7.8 MB: about 20 ms).
+    if (!options_.onnx_sha256.empty()) {
+      const std::string actual = Sha256Hex(model_);
+      if (actual != options_.onnx_sha256) {
+        throw InputError(options_.name + ": '" + options_.onnx_path.string() + "' has SHA-256 " + actual +
+                         " but the sidecar's onnx_sha256 is " + options_.onnx_sha256 +
+                         " (the model file was replaced or damaged)");
+      }
+    }
     pool_.push_back(LoadNet());  // fails here, not on the first frame, if cv::dnn rejects it
   }
 
@@ -236,6 +271,13 @@ OnnxSegmenterOptions ReadModelSidecar(const fs::path& json_path) {
   options.max_side = Integer(sidecar, "max_side", json_path);
   if (sidecar.contains("min_component_px")) options.min_component_px = Integer(sidecar, "min_component_px", json_path);
   if (sidecar.contains("test_time_views")) options.test_time_views = Integer(sidecar, "test_time_views", json_path);
+  if (sidecar.contains("onnx_sha256")) {
+    options.onnx_sha256 = Text(sidecar, "onnx_sha256", json_path);
+    if (!IsSha256Hex(options.onnx_sha256)) {
+      throw InputError("'" + json_path.string() + "': field 'onnx_sha256' = '" + options.onnx_sha256 +
+                       "': expected 64 lower-case hex digits");
+    }
+  }
   options.name = "model:" + json_path.string();
   try {
     options.Check();

@@ -28,6 +28,9 @@ struct OnnxSegmenterOptions {
   // the symmetries of the square in the order of estimator/dihedral_views.h; 1 = the frame as
   // it is. Costs one forward pass per view.
   int test_time_views = 1;
+  // The sidecar's onnx_sha256 (64 lower-case hex digits): the ONNX file's SHA-256, checked when
+  // it is loaded. Empty = unchecked (onnx:FILE has no sidecar).
+  std::string onnx_sha256;
   std::string name;  // what name() returns: the --segmenter spec
   void Check() const;
 };

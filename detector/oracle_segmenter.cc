@@ -3,6 +3,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/error.h"
+#include "core/image_io.h"
 #include "detector/classical_segmenter.h"
 #include "detector/onnx_segmenter.h"
 
@@ -20,6 +21,7 @@ OracleSegmenter::OracleSegmenter(fs::path run_dir) : paths_(std::move(run_dir)) 
 
 cv::Mat OracleSegmenter::Segment(const Frame& frame) const {
   const fs::path path = paths_.mask(frame.index);
+  CheckImageFile(path);  // before imread, which would allocate what a forged header claims
   const cv::Mat labels = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
   if (labels.empty()) throw InputError("oracle segmenter: cannot read '" + path.string() + "'");
   return labels > 0;

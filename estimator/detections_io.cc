@@ -6,6 +6,7 @@
 
 #include "core/atomic_write.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/qr_symbol.h"
 
 namespace yardstick {
@@ -225,6 +226,7 @@ void WriteDetectionsFile(const std::filesystem::path& path, const DetectionsHead
 }
 
 DetectionsFile ReadDetectionsFile(const std::filesystem::path& path) {
+  CheckInputFile(path, kMaxJsonLinesBytes, "detections file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("cannot read detections file '" + path.string() + "'");
   DetectionsFile file;

@@ -10,6 +10,7 @@
 
 #include "core/coco.h"
 #include "core/error.h"
+#include "core/image_io.h"
 #include "core/option_error.h"
 #include "core/parallel_for.h"
 #include "core/progress.h"
@@ -200,12 +201,14 @@ struct Item {
 };
 
 cv::Mat ReadImage(const fs::path& path) {
+  CheckImageFile(path);  // before imread, which would allocate what a forged header claims
   cv::Mat image = cv::imread(path.string(), cv::IMREAD_COLOR);
   if (image.empty()) throw InputError("cannot read image '" + path.string() + "'");
   return image;
 }
 
 cv::Mat ReadMask(const fs::path& path) {
+  CheckImageFile(path);
   cv::Mat mask = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
   if (mask.empty()) throw InputError("cannot read mask '" + path.string() + "'");
   if (mask.channels() != 1)

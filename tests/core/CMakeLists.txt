@@ -15,5 +15,10 @@ yardstick_add_test(subprocess_test SOURCES subprocess_test.cc LIBS yardstick::co
 yardstick_add_test(string_printf_test SOURCES string_printf_test.cc LIBS yardstick::core)
 # Seeds and rates as typed on the command line (core/flag_text).
 yardstick_add_test(flag_text_test SOURCES flag_text_test.cc LIBS yardstick::core)
+# Inputs that cannot exhaust memory or block (core/input_file), and what the readers refuse:
+# duplicate YAML keys, a camera without distortion, forged image headers, gaps in a run's frames.
+yardstick_add_test(input_file_test
+  SOURCES input_file_test.cc input_readers_test.cc image_header_test.cc run_folder_frames_test.cc
+  LIBS yardstick::core opencv_core)
 # Outputs that would replace or delete an input or each other (core/output_guard).
 yardstick_add_test(output_guard_test SOURCES output_guard_test.cc LIBS yardstick::core)

@@ -19,3 +19,5 @@ yardstick_add_test(frame_sources_test SOURCES frame_sources_test.cc LIBS yardsti
 yardstick_add_test(detect_all_test
   SOURCES detect_all_test.cc
   LIBS yardstick::detector yardstick::renderer yardstick::core opencv_core opencv_imgproc)
+# A model's onnx_sha256 checked against its ONNX file; run frames with a gap or a forged header.
+yardstick_add_test(model_inputs_test SOURCES model_inputs_test.cc LIBS yardstick::detector yardstick::core opencv_core)

@@ -20,3 +20,5 @@ yardstick_add_test(estimator_test
 yardstick_add_test(pnp_method_list_test SOURCES pnp_method_list_test.cc LIBS yardstick::estimator yardstick::core)
 # EstimateSummary: the counts `estimate` prints, the schema line only when it applies.
 yardstick_add_test(estimate_summary_test SOURCES estimate_summary_test.cc LIBS yardstick::estimator yardstick::core)
+# Detections, estimate and site map readers: a device or FIFO is refused by name, never read.
+yardstick_add_test(input_caps_test SOURCES input_caps_test.cc LIBS yardstick::estimator yardstick::core)
