@@ -25,8 +25,7 @@ int RunCheck(const CheckFlags& flags) {
   if (!fs::is_regular_file(ablation_path, ec)) throw InputError("--report '" + flags.report + "' has no ablation.json");
   const Json ablation = ReadJsonFile(ablation_path);
   if (flags.update) {
-    const Json previous = fs::is_regular_file(flags.baseline, ec) ? ReadJsonFile(flags.baseline) : Json::object();
-    WriteJsonAtomic(flags.baseline, MakeBaseline(ablation, previous));
+    WriteJsonAtomic(flags.baseline, MakeBaseline(ablation));
     std::printf("baseline %s rewritten from %s\n", flags.baseline.c_str(), ablation_path.c_str());
     return kExitOk;
   }

@@ -23,13 +23,26 @@ struct FigureCheck {
 std::vector<std::pair<std::string, double>> AblationFigures(const Json& ablation);
 
 // Compares the report's figures with a baseline file's. Throws InputError when the baseline
-// is malformed (naming the field).
+// is malformed (naming the field) or has no figures.
 std::vector<FigureCheck> CompareWithBaseline(const Json& ablation, const Json& baseline,
                                              const std::string& baseline_name);
 
-// A baseline of the report's current figures; tolerances kept from `previous` where it has the
-// key, else 0.02 m or 25% of the value for errors, 2 codes for located counts.
-Json MakeBaseline(const Json& ablation, const Json& previous);
+// How far an error figure (mean_m, sd_m, median_m) may grow before it regresses: kSpreadMultiple
+// times its bootstrap spread over the row's per-code errors, kept within kRelativeFloor and
+// kRelativeCap of the value (the cap: a doubling always regresses, whatever the spread) and no
+// less than kAbsoluteFloorM. Without per-code errors, the floor alone. located: 2 codes.
+inline constexpr int kBootstrapResamples = 1000;
+inline constexpr double kSpreadMultiple = 3.0;
+inline constexpr double kRelativeFloor = 0.10;
+inline constexpr double kRelativeCap = 0.50;
+inline constexpr double kAbsoluteFloorM = 1e-6;
+inline constexpr double kLocatedTolerance = 2.0;
+double FigureTolerance(const std::string& figure, double value, const std::vector<double>& errors,
+                       const std::string& key);
+
+// A baseline of the report's current figures, each with its FigureTolerance (the row's
+// per_code errors; the bootstrap is seeded by the figure's key, so remaking is reproducible).
+Json MakeBaseline(const Json& ablation);
 
 std::string FormatChecks(const std::vector<FigureCheck>& checks);
 

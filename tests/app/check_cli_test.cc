@@ -31,12 +31,17 @@ TEST(CheckCliTest, PerturbedFigureFailsTheCheck) {
   ASSERT_EQ(RunYardstick("check --report " + (root / "report").string() + " --baseline " + base + " --update-baseline"),
             0);
   EXPECT_EQ(RunYardstick("check --report " + (root / "report").string() + " --baseline " + base), 0);
-  report["cells"][0]["mean_m"] = 0.2;  // tolerance is 0.025 m
+  report["cells"][0]["mean_m"] = 0.2;  // tolerance is 10% (no per-code errors): 0.01 m
   WriteJsonAtomic(root / "report" / "ablation.json", report);
   EXPECT_EQ(RunYardstick("check --report " + (root / "report").string() + " --baseline " + base), 1);
   std::ofstream(base) << "{\"figures\": {\"x\": {\"value\": \"a\"}}}";
   EXPECT_EQ(RunYardstick("check --report " + (root / "report").string() + " --baseline " + base), 2);
   EXPECT_EQ(RunYardstick("check --report " + (root / "missing").string() + " --baseline " + base), 2);
+  // A baseline without figures checks nothing: refused, not passed.
+  std::ofstream(base, std::ios::trunc) << "{\"format\": \"yardstick-baseline\", \"version\": 2, \"figures\": {}}";
+  const CliResult empty = RunYardstickOutput("check --report " + (root / "report").string() + " --baseline " + base);
+  EXPECT_EQ(empty.exit_code, 2) << empty.output;
+  EXPECT_NE(empty.output.find("'figures' is empty"), std::string::npos) << empty.output;
   fs::remove_all(root);
 }
 
