@@ -4,10 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "core/error.h"
+#include "core/json_io.h"
 #include "core/rng.h"
 
 namespace yardstick {
@@ -138,6 +140,27 @@ TEST(RegressionCheckTest, TolerancesFollowTheSpreadWithinTheirBounds) {
   EXPECT_EQ(t, FigureTolerance("mean_m", 0.1, moderate, "k")) << "reproducible";
   EXPECT_DOUBLE_EQ(FigureTolerance("located", 50, moderate, "k"), kLocatedTolerance);
   EXPECT_DOUBLE_EQ(FigureTolerance("mean_m", 0.2, {}, "k"), kRelativeFloor * 0.2);
+}
+
+// The shipped nightly baseline guards every error figure against a doubling.
+TEST(RegressionCheckTest, ShippedBaselineGuardsEveryErrorFigure) {
+  const Json baseline =
+      ReadJsonFile(std::filesystem::path(YARDSTICK_SOURCE_DIR) / "eval" / "baselines" / "paper_yard.json");
+  ASSERT_FALSE(baseline["figures"].empty());
+  for (const auto& [key, entry] : baseline["figures"].items()) {
+    if (key.size() > 8 && key.compare(key.size() - 8, 8, "/located") == 0) continue;
+    EXPECT_LT(entry["tolerance"].get<double>(), std::abs(entry["value"].get<double>()) + kAbsoluteFloorM) << key;
+  }
+}
+
+TEST(RegressionCheckTest, BeyondPaperRowsAreFigures) {
+  const Json report = {
+      {"cells", Json::array()},
+      {"beyond_paper", {{{"key", "best"}, {"mean_m", 0.0016}, {"sd_m", 0.001}, {"median_m", 0.001}, {"located", 50}}}}};
+  const auto figures = AblationFigures(report);
+  ASSERT_EQ(figures.size(), 4u);
+  EXPECT_EQ(figures[0].first, "beyond/best/mean_m");
+  EXPECT_EQ(figures[3].first, "beyond/best/located");
 }
 
 }  // namespace
