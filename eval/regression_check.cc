@@ -164,4 +164,26 @@ std::string FormatChecks(const std::vector<FigureCheck>& checks) {
   return out.str();
 }
 
+RegressionCheckOutcome RunRegressionCheck(const std::filesystem::path& report_dir,
+                                          const std::filesystem::path& baseline, bool update) {
+  const std::filesystem::path ablation_path = report_dir / "ablation.json";
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(ablation_path, ec))
+    throw InputError("--report '" + report_dir.string() + "' has no ablation.json");
+  const Json ablation = ReadJsonFile(ablation_path);
+  RegressionCheckOutcome outcome;
+  if (update) {
+    WriteJsonAtomic(baseline, MakeBaseline(ablation));
+    outcome.text = "baseline " + baseline.string() + " rewritten from " + ablation_path.string() + "\n";
+    return outcome;
+  }
+  if (!std::filesystem::is_regular_file(baseline, ec))
+    throw InputError("--baseline '" + baseline.string() + "' does not exist");
+  const std::vector<FigureCheck> checks = CompareWithBaseline(ablation, ReadJsonFile(baseline), baseline.string());
+  for (const FigureCheck& c : checks) outcome.regressed += c.regressed();
+  outcome.text = FormatChecks(checks) + std::to_string(outcome.regressed) + " of " + std::to_string(checks.size()) +
+                 " figures regressed\n";
+  return outcome;
+}
+
 }  // namespace yardstick

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -45,5 +46,14 @@ double FigureTolerance(const std::string& figure, double value, const std::vecto
 Json MakeBaseline(const Json& ablation);
 
 std::string FormatChecks(const std::vector<FigureCheck>& checks);
+
+// `yardstick check`: REPORT_DIR/ablation.json against the baseline file (the table and a count
+// line), or with `update` the baseline rewritten from it. InputError when a file is missing.
+struct RegressionCheckOutcome {
+  std::string text;  // what the command prints
+  int regressed = 0;
+};
+RegressionCheckOutcome RunRegressionCheck(const std::filesystem::path& report_dir,
+                                          const std::filesystem::path& baseline, bool update);
 
 }  // namespace yardstick
