@@ -37,6 +37,9 @@ std::vector<std::string> Entries(const fs::path& folder) {
 pid_t Spawn(const std::vector<std::string>& args, const fs::path& log) {
   const pid_t pid = ::fork();
   if (pid == 0) {
+    // A test runner that ignores these would otherwise hand the ignoring on to the command.
+    ::signal(SIGTERM, SIG_DFL);
+    ::signal(SIGINT, SIG_DFL);
     FILE* out = std::freopen(log.c_str(), "w", stdout);
     if (out != nullptr) ::dup2(::fileno(out), 2);
     std::vector<char*> argv{const_cast<char*>(YARDSTICK_BINARY)};
