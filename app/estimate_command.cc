@@ -6,8 +6,8 @@
 #include <memory>
 
 #include "app/command.h"
-#include "core/flag_text.h"
 #include "core/error.h"
+#include "core/flag_text.h"
 #include "core/frame_source.h"
 #include "core/json_io.h"
 #include "core/output_guard.h"

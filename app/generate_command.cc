@@ -4,8 +4,8 @@
 #include <memory>
 
 #include "app/command.h"
-#include "core/flag_text.h"
 #include "core/error.h"
+#include "core/flag_text.h"
 #include "generator/dataset_writer.h"
 
 namespace yardstick {

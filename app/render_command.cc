@@ -7,9 +7,9 @@
 #include <optional>
 
 #include "app/command.h"
-#include "core/flag_text.h"
 #include "core/atomic_write.h"
 #include "core/error.h"
+#include "core/flag_text.h"
 #include "core/output_guard.h"
 #include "renderer/render_pipeline.h"
 #include "renderer/scene_yaml.h"
