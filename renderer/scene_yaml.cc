@@ -5,14 +5,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <set>
-#include <sstream>
 #include <vector>
 
 #include "core/data_dir.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/yaml_reader.h"
 #include "renderer/scene_layout.h"
 #include "renderer/scene_yaml_sections.h"
@@ -182,11 +181,8 @@ Scene LoadSceneFile(const fs::path& path, std::optional<uint64_t> seed) {
   std::error_code ec;
   if (fs::is_directory(path, ec))
     throw InputError("scene file '" + path.string() + "' is a folder; give a scene file (YAML) inside it");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("cannot read scene file '" + path.string() + "'");
-  std::stringstream text;
-  text << in.rdbuf();
-  return ParseSceneYaml(text.str(), path, seed);
+  // A regular file under the YAML cap: never /dev/zero, a FIFO or a 17 GB read.
+  return ParseSceneYaml(ReadInputFile(path, InputKind::kYaml), path, seed);
 }
 
 }  // namespace yardstick

@@ -63,6 +63,17 @@ trajectory:
   look_at: [0, 0, 0]
 )";
 
+// `render --scene /dev/zero` read until memory ran out (17 GB): a scene must be a regular file
+// under the YAML cap (core/input_file.h).
+TEST(SceneFileTest, DeviceIsRefusedBeforeReading) {
+  try {
+    LoadSceneFile("/dev/zero", std::nullopt);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/dev/zero"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(SceneYamlTest, MinimalSceneResolves) {
   const Scene scene = Parse(kMinimal);
   EXPECT_EQ(scene.name, "minimal");
