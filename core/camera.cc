@@ -78,6 +78,11 @@ CameraModel ReadCameraYaml(const std::filesystem::path& path) {
       throw InputError("cannot read camera file '" + path.string() + "'");
   } catch (const cv::Exception& e) {
     throw InputError("camera file '" + path.string() + "' is not valid OpenCV YAML: " + e.what());
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    // FileStorage's parser lets std::length_error out on an empty key (fuzz finding F1).
+    throw InputError("camera file '" + path.string() + "' is not valid OpenCV YAML: " + e.what());
   }
   CameraModel camera;
   try {
@@ -89,7 +94,14 @@ CameraModel ReadCameraYaml(const std::filesystem::path& path) {
     camera.width = static_cast<int>(need("image_width"));
     camera.height = static_cast<int>(need("image_height"));
     cv::Mat k, d;
-    need("camera_matrix") >> k;
+    // Check the matrix's declared shape before FileStorage allocates it (`cols: s` asked for 48 GB).
+    const cv::FileNode matrix = need("camera_matrix");
+    if (!matrix.isMap() || !matrix["rows"].isInt() || !matrix["cols"].isInt() ||
+        static_cast<int>(matrix["rows"]) != 3 || static_cast<int>(matrix["cols"]) != 3) {
+      throw InputError("camera file '" + path.string() +
+                       "': camera_matrix must be 3x3 (an opencv-matrix with rows: 3 and cols: 3)");
+    }
+    matrix >> k;
     if (k.rows != 3 || k.cols != 3) {
       throw InputError("camera file '" + path.string() + "': camera_matrix must be 3x3, got " + std::to_string(k.rows) +
                        "x" + std::to_string(k.cols));
@@ -124,6 +136,11 @@ CameraModel ReadCameraYaml(const std::filesystem::path& path) {
   } catch (const cv::Exception& e) {
     // FileStorage asserts on a field of the wrong shape (a list where a map is expected).
     throw InputError("camera file '" + path.string() + "' is malformed: " + e.err);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    // FileStorage lets std::length_error and friends out on some malformed keys (fuzz finding F1).
+    throw InputError("camera file '" + path.string() + "' is malformed: " + e.what());
   }
   try {
     camera.Check();

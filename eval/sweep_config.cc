@@ -49,7 +49,8 @@ SweepConfig LoadSweepConfig(const fs::path& path) {
   config.seed = top.U64("seed", 0);
   const std::string scene = top.RequiredString("scene");
   config.scene = scene;
-  if (config.scene.is_relative() && !fs::exists(config.scene)) config.scene = path.parent_path() / ".." / config.scene;
+  if (config.scene.is_relative() && !fs::exists(config.scene, ec))
+    config.scene = path.parent_path() / ".." / config.scene;
   if (!fs::is_regular_file(config.scene, ec))
     top.Fail(top.Get("scene"), "scene", "'" + scene + "'",
              "does not exist (looked in the working directory and in '" + (path.parent_path() / "..").string() + "')");

@@ -38,10 +38,3 @@ foreach(target ${yardstick_fuzz_targets})
       ENVIRONMENT "YARDSTICK_DATA_DIR=${PROJECT_SOURCE_DIR}")
   endif()
 endforeach()
-# Open findings (docs/design/reliability.md): the smoke test shows as disabled, not passed, until
-# the reader is fixed; then delete its line here.
-if(YARDSTICK_BUILD_TESTS)
-  # F1: camera.yaml with an empty key inside camera_matrix escapes ReadCameraYaml as
-  # std::length_error (exit 3), core/camera.cc.
-  set_tests_properties(FuzzSmokeTest.camera_yaml PROPERTIES DISABLED TRUE)
-endif()

@@ -17,6 +17,7 @@ namespace yardstick {
 namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr double kMaxSheetCellsPerFace = 1e6;  // code sheets one face of an object may hold
 
 struct FaceFrame {
   Eigen::Vector3d centre;  // in the object frame
@@ -299,8 +300,16 @@ bool TryLayout(const LayoutSpec& spec, uint64_t layout_seed, const std::vector<I
 
       // A grid of sheet cells on the face; the codes take random free cells.
       const Eigen::Vector2d extent = FaceExtent(size, spec.face);
-      const int cols = static_cast<int>(std::floor((extent.x() - spec.code_gap_m) / pitch + 1e-9));
-      const int rows = static_cast<int>(std::floor((extent.y() - spec.code_gap_m) / pitch + 1e-9));
+      const double cols_real = std::floor((extent.x() - spec.code_gap_m) / pitch + 1e-9);
+      const double rows_real = std::floor((extent.y() - spec.code_gap_m) / pitch + 1e-9);
+      // An object kilometres wide (depth_range_m: [0.5, 2e10]) must not overflow the int casts.
+      if (!(cols_real * rows_real <= kMaxSheetCellsPerFace)) {
+        throw InputError("inventory object " + std::to_string(placed.size() + 1) + ": a face of " +
+                         std::to_string(extent.x()) + " x " + std::to_string(extent.y()) + " m holds over " +
+                         std::to_string(kMaxSheetCellsPerFace) + " code sheets: check its size ranges");
+      }
+      const int cols = static_cast<int>(cols_real);
+      const int rows = static_cast<int>(rows_real);
       if (codes_here > 0 && (cols < 1 || rows < 1 || cols * rows < codes_here)) continue;  // too small: draw again
       std::vector<int> cells(static_cast<size_t>(std::max(0, cols * rows)));
       for (size_t c = 0; c < cells.size(); ++c) cells[c] = static_cast<int>(c);

@@ -40,7 +40,7 @@ SiteMap ReadSiteMap(const std::filesystem::path& path) {
   if (root.is_object() && !root.contains("format") && root.contains("markers") && root["markers"].is_array()) {
     return FromMarkersJson(root, where);
   }
-  if (!root.is_object() || root.value("format", "") != "yardstick-site-map") {
+  if (!root.is_object() || !root.contains("format") || root["format"] != "yardstick-site-map") {
     throw InputError(where + ": format: expected \"yardstick-site-map\"");
   }
   if (!root.contains("references") || !root["references"].is_array()) {

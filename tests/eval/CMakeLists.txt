@@ -37,3 +37,10 @@ yardstick_add_test(sweep_trial_test
   LIBS yardstick::eval yardstick::renderer yardstick::core opencv_core)
 # ReadShardRows and SweepSummaryTable: `sweep merge`'s input and table.
 yardstick_add_test(sweep_results_io_test SOURCES sweep_results_io_test.cc LIBS yardstick::eval yardstick::core)
+
+# The fuzzers' findings (fuzz/findings/) as regression tests; scene_yaml needs the renderer.
+if(TARGET yardstick::renderer)
+  yardstick_add_test(fuzz_findings_test
+    SOURCES fuzz_findings_test.cc
+    LIBS yardstick::eval yardstick::estimator yardstick::renderer yardstick::core)
+endif()
