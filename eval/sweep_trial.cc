@@ -8,25 +8,12 @@
 #include "detector/segmenter.h"
 #include "estimator/position_estimator.h"
 #include "eval/score.h"
+#include "renderer/run_folder_writer.h"
 #include "renderer/scene.h"
 #include "renderer/scene_yaml.h"
 
 namespace yardstick {
 namespace {
-
-std::vector<TruthMarker> SceneTruth(const Scene& scene) {
-  std::vector<TruthMarker> truth;
-  for (const MarkerSpec& m : scene.markers) {
-    TruthMarker t;
-    t.id = m.id;
-    t.ground = m.kind == MarkerKind::kGround;
-    t.payload = m.payload;
-    t.side_m = m.side_m;
-    t.T_world_marker = m.T_world_marker;
-    truth.push_back(t);
-  }
-  return truth;
-}
 
 // The paper's method per keypoint set x solver, and each other method once (it fixes its own
 // keypoints and solver).
@@ -94,7 +81,7 @@ std::vector<SweepRow> RunSweepTrial(const SweepConfig& config, const TrialSpec& 
   header.source = "memory";
   header.segmenter = segmenter->name();
   const std::vector<FrameDetections> frames = RunFrontHalf(*source, *segmenter, front);
-  const std::vector<TruthMarker> truth = SceneTruth(scene);
+  const std::vector<TruthMarker> truth = MakeMarkerRecords(scene);
   std::vector<SweepRow> rows;
   for (auto& [method, options] : TrialSettings(config)) {
     options.num_threads = 1;

@@ -12,20 +12,12 @@
 #include "core/error.h"
 #include "core/image_io.h"
 #include "core/image_list.h"
+#include "tests/support/input_error_message.h"
 
 namespace fs = std::filesystem;
 
 namespace yardstick {
 namespace {
-
-std::string Message(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
-}
 
 // A real PNG of `width` x `height` grey pixels with its IHDR's size overwritten (and the CRC
 // left stale: the size check must come before any decoder looks at it).
@@ -56,14 +48,14 @@ class ImageHeaderTest : public ::testing::Test {
 
 TEST_F(ImageHeaderTest, APngClaimingTenGigapixelsIsRefusedBeforeDecoding) {
   const fs::path path = Write("000000.png", ForgedPng(100000, 100000));
-  const std::string message = Message([&] { CheckImageFile(path); });
+  const std::string message = InputErrorMessage([&] { CheckImageFile(path); });
   EXPECT_NE(message.find("image '" + path.string() + "' claims 100000 x 100000 pixels"), std::string::npos) << message;
-  EXPECT_NE(Message([&] { ReadImageBgr8(path); }).find("claims 100000 x 100000"), std::string::npos);
+  EXPECT_NE(InputErrorMessage([&] { ReadImageBgr8(path); }).find("claims 100000 x 100000"), std::string::npos);
 }
 
 TEST_F(ImageHeaderTest, TheLargestCameraStillPasses) {
   EXPECT_NO_THROW(CheckImageFile(Write("max.png", ForgedPng(16384, 16384))));
-  EXPECT_NE(Message([&] { CheckImageFile(Write("over.png", ForgedPng(16385, 16384))); }).find("claims"),
+  EXPECT_NE(InputErrorMessage([&] { CheckImageFile(Write("over.png", ForgedPng(16385, 16384))); }).find("claims"),
             std::string::npos);
   const fs::path real = Write("real.png", ForgedPng(4, 4));
   EXPECT_NO_THROW(CheckImageFile(real));
@@ -71,13 +63,13 @@ TEST_F(ImageHeaderTest, TheLargestCameraStillPasses) {
 }
 
 TEST_F(ImageHeaderTest, DevicesAreNotImages) {
-  EXPECT_NE(Message([] { CheckImageFile("/dev/zero"); }).find("character device"), std::string::npos);
+  EXPECT_NE(InputErrorMessage([] { CheckImageFile("/dev/zero"); }).find("character device"), std::string::npos);
 }
 
 TEST_F(ImageHeaderTest, AFrameThatIsALinkLoopIsNamedNotSkipped) {
   Write("000000.png", ForgedPng(4, 4));
   fs::create_symlink("000001.png", dir_ / "000001.png");
-  const std::string message = Message([&] { ListImageFiles(dir_); });
+  const std::string message = InputErrorMessage([&] { ListImageFiles(dir_); });
   EXPECT_NE(message.find("folder '" + dir_.string() + "': '000001.png' is a symbolic link loop"), std::string::npos)
       << message;
   fs::remove(dir_ / "000001.png");

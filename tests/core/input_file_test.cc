@@ -14,20 +14,12 @@
 #include "core/error.h"
 #include "core/json_io.h"
 #include "core/yaml_reader.h"
+#include "tests/support/input_error_message.h"
 
 namespace fs = std::filesystem;
 
 namespace yardstick {
 namespace {
-
-std::string Message(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
-}
 
 class InputFileTest : public ::testing::Test {
  protected:
@@ -50,20 +42,22 @@ class InputFileTest : public ::testing::Test {
 };
 
 TEST_F(InputFileTest, RefusesDevicesFifosFoldersAndMissingFilesByName) {
-  EXPECT_NE(Message([] { CheckInputFile("/dev/zero", InputKind::kJson); }).find("'/dev/zero' is a character device"),
+  EXPECT_NE(InputErrorMessage([] {
+              CheckInputFile("/dev/zero", InputKind::kJson);
+            }).find("'/dev/zero' is a character device"),
             std::string::npos);
   // Never opened: a FIFO with no writer would block open() forever.
-  const std::string fifo = Message([&] { ReadInputFile(fifo_, InputKind::kYaml); });
+  const std::string fifo = InputErrorMessage([&] { ReadInputFile(fifo_, InputKind::kYaml); });
   EXPECT_NE(fifo.find("'" + fifo_.string() + "' is a FIFO, not a regular file"), std::string::npos) << fifo;
-  EXPECT_NE(Message([&] { CheckInputFile(dir_, InputKind::kJson); }).find("is a folder"), std::string::npos);
-  EXPECT_NE(Message([&] { CheckInputFile(dir_ / "none.json", InputKind::kJson); }).find("does not exist"),
+  EXPECT_NE(InputErrorMessage([&] { CheckInputFile(dir_, InputKind::kJson); }).find("is a folder"), std::string::npos);
+  EXPECT_NE(InputErrorMessage([&] { CheckInputFile(dir_ / "none.json", InputKind::kJson); }).find("does not exist"),
             std::string::npos);
 }
 
 TEST_F(InputFileTest, RefusesAFileOverTheCapNamingSizeAndCap) {
   const fs::path path = Write("big.json", std::string(1001, ' '));
   EXPECT_NO_THROW(CheckInputFile(path, 1001, "estimate file"));
-  const std::string message = Message([&] { CheckInputFile(path, 1000, "estimate file"); });
+  const std::string message = InputErrorMessage([&] { CheckInputFile(path, 1000, "estimate file"); });
   EXPECT_NE(message.find("estimate file '" + path.string() + "' is 1001 bytes, over the cap of 1000 bytes"),
             std::string::npos)
       << message;
@@ -86,15 +80,16 @@ TEST_F(InputFileTest, CapsAdmitWhatTheProjectWrites) {
 
 TEST_F(InputFileTest, JsonYamlAndCameraReadersRefuseDevicesAndFifos) {
   for (const fs::path& bad : {fs::path("/dev/zero"), fifo_}) {
-    EXPECT_NE(Message([&] { ReadJsonFile(bad); }).find(bad.string()), std::string::npos);
-    EXPECT_NE(Message([&] { LoadYamlFile(bad); }).find("not a regular file"), std::string::npos);
-    EXPECT_NE(Message([&] { ReadCameraYaml(bad); }).find("camera file '" + bad.string() + "' is a"), std::string::npos);
+    EXPECT_NE(InputErrorMessage([&] { ReadJsonFile(bad); }).find(bad.string()), std::string::npos);
+    EXPECT_NE(InputErrorMessage([&] { LoadYamlFile(bad); }).find("not a regular file"), std::string::npos);
+    EXPECT_NE(InputErrorMessage([&] { ReadCameraYaml(bad); }).find("camera file '" + bad.string() + "' is a"),
+              std::string::npos);
   }
 }
 
 TEST_F(InputFileTest, CameraFileOverItsCapIsRefused) {
   const fs::path path = Write("camera.yaml", "%YAML:1.0\n---\n" + std::string(kMaxCameraYamlBytes, '#'));
-  EXPECT_NE(Message([&] { ReadCameraYaml(path); }).find("over the cap of 1048576 bytes"), std::string::npos);
+  EXPECT_NE(InputErrorMessage([&] { ReadCameraYaml(path); }).find("over the cap of 1048576 bytes"), std::string::npos);
 }
 
 }  // namespace

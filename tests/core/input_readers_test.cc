@@ -10,26 +10,19 @@
 #include "core/camera.h"
 #include "core/error.h"
 #include "core/yaml_reader.h"
+#include "tests/support/input_error_message.h"
 
 namespace fs = std::filesystem;
 
 namespace yardstick {
 namespace {
 
-std::string Message(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
-}
-
 TEST(YamlDuplicateKeyTest, RefusedNamingFileLineAndKey) {
   const std::string message =
-      Message([] { LoadYamlText("camera:\n  width: 640\n  height: 480\n  width: 320\n", "scene.yaml"); });
+      InputErrorMessage([] { LoadYamlText("camera:\n  width: 640\n  height: 480\n  width: 320\n", "scene.yaml"); });
   EXPECT_NE(message.find("scene.yaml:4:3: duplicate key 'width'"), std::string::npos) << message;
-  const std::string top = Message([] { LoadYamlText("seed: 1\nobjects:\n  - {id: a, id: b}\nseed: 2\n", "s.yaml"); });
+  const std::string top =
+      InputErrorMessage([] { LoadYamlText("seed: 1\nobjects:\n  - {id: a, id: b}\nseed: 2\n", "s.yaml"); });
   EXPECT_NE(top.find("duplicate key 'id'"), std::string::npos) << top;  // inside a list, found first
 }
 
@@ -39,7 +32,7 @@ TEST(YamlDuplicateKeyTest, EqualKeysInDifferentMapsAreFine) {
 }
 
 TEST(YamlDuplicateKeyTest, AnAliasToItsAncestorIsRefusedNotRecursedForever) {
-  const std::string message = Message([] { LoadYamlText("a: &x [1, *x]\n", "loop.yaml"); });
+  const std::string message = InputErrorMessage([] { LoadYamlText("a: &x [1, *x]\n", "loop.yaml"); });
   EXPECT_NE(message.find("loop.yaml"), std::string::npos) << message;
 }
 
@@ -63,7 +56,7 @@ class CameraDistortionFieldTest : public ::testing::Test {
 
 TEST_F(CameraDistortionFieldTest, MissingIsRefusedNamingTheField) {
   const fs::path path = Write("");
-  const std::string message = Message([&] { ReadCameraYaml(path); });
+  const std::string message = InputErrorMessage([&] { ReadCameraYaml(path); });
   EXPECT_NE(message.find("missing field 'distortion_coefficients'"), std::string::npos) << message;
   EXPECT_NE(message.find(path.string()), std::string::npos) << message;
 }
@@ -81,7 +74,7 @@ TEST_F(CameraDistortionFieldTest, APlainListAndAMatrixReadAlike) {
                            "  data: [-0.1, 0.01, 0.001, -0.002, 0.0001]\n"));
   for (int i = 0; i < 5; ++i) EXPECT_EQ(list.distortion[i], matrix.distortion[i]) << i;
   EXPECT_EQ(list.distortion[0], -0.1);
-  EXPECT_NE(Message([&] {
+  EXPECT_NE(InputErrorMessage([&] {
               ReadCameraYaml(Write("distortion_coefficients: [0.1, 0.2, 0.3]\n"));
             }).find("must hold 4 or 5 values, got 3"),
             std::string::npos);

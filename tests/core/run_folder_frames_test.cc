@@ -10,20 +10,12 @@
 #include "core/error.h"
 #include "core/pose.h"
 #include "core/run_folder.h"
+#include "tests/support/input_error_message.h"
 
 namespace fs = std::filesystem;
 
 namespace yardstick {
 namespace {
-
-std::string Message(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
-}
 
 class RunFolderFramesTest : public ::testing::Test {
  protected:
@@ -52,17 +44,18 @@ TEST_F(RunFolderFramesTest, ConsecutiveFramesListInOrder) {
 
 TEST_F(RunFolderFramesTest, AGapIsRefusedNamingTheMissingFrame) {
   for (const char* name : {"000000.png", "000001.png", "000003.png", "000004.png"}) Frame(name);
-  const std::string message = Message([&] { RunFolder(root_).FrameImages(); });
+  const std::string message = InputErrorMessage([&] { RunFolder(root_).FrameImages(); });
   EXPECT_NE(message.find("frame '" + (root_ / "frames" / "000002.png").string() + "' is missing"), std::string::npos)
       << message;
 }
 
 TEST_F(RunFolderFramesTest, AFrameTwiceOrAStrayImageIsRefused) {
   for (const char* name : {"000000.png", "000001.png", "000001.jpg"}) Frame(name);
-  EXPECT_NE(Message([&] { RunFolder(root_).FrameImages(); }).find("holds frame 000001 twice"), std::string::npos);
+  EXPECT_NE(InputErrorMessage([&] { RunFolder(root_).FrameImages(); }).find("holds frame 000001 twice"),
+            std::string::npos);
   fs::remove(root_ / "frames" / "000001.jpg");
   Frame("thumbnail.png");
-  EXPECT_NE(Message([&] { RunFolder(root_).FrameImages(); }).find("'thumbnail.png'"), std::string::npos);
+  EXPECT_NE(InputErrorMessage([&] { RunFolder(root_).FrameImages(); }).find("'thumbnail.png'"), std::string::npos);
 }
 
 TEST_F(RunFolderFramesTest, AShortTrajectoryIsRefusedNamingBothCounts) {
@@ -70,7 +63,7 @@ TEST_F(RunFolderFramesTest, AShortTrajectoryIsRefusedNamingBothCounts) {
   Truth(2);
   for (const auto& read : {std::function<void()>([&] { RunFolder(root_).ReadTruthTrajectory(); }),
                            std::function<void()>([&] { RunFolder(root_).ReadTruthTrajectoryIfAny(); })}) {
-    const std::string message = Message(read);
+    const std::string message = InputErrorMessage(read);
     EXPECT_NE(message.find("holds 2 poses but"), std::string::npos) << message;
     EXPECT_NE(message.find("holds 3 frames"), std::string::npos) << message;
   }
@@ -80,9 +73,11 @@ TEST_F(RunFolderFramesTest, AShortTrajectoryIsRefusedNamingBothCounts) {
 
 TEST_F(RunFolderFramesTest, FramesJsonlAndTruthMustBeRegularFiles) {
   fs::create_symlink("/dev/zero", root_ / "frames.jsonl");
-  EXPECT_NE(Message([&] { RunFolder(root_).ReadFrameRecords(); }).find("character device"), std::string::npos);
+  EXPECT_NE(InputErrorMessage([&] { RunFolder(root_).ReadFrameRecords(); }).find("character device"),
+            std::string::npos);
   fs::create_symlink("/dev/zero", root_ / "groundtruth.txt");
-  EXPECT_NE(Message([&] { RunFolder(root_).ReadTruthTrajectoryIfAny(); }).find("character device"), std::string::npos);
+  EXPECT_NE(InputErrorMessage([&] { RunFolder(root_).ReadTruthTrajectoryIfAny(); }).find("character device"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -15,20 +15,12 @@
 #include "core/json_io.h"
 #include "detector/frame_sources.h"
 #include "detector/onnx_segmenter.h"
+#include "tests/support/input_error_message.h"
 
 namespace fs = std::filesystem;
 
 namespace yardstick {
 namespace {
-
-std::string Message(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
-}
 
 const fs::path kShippedModel = fs::path(YARDSTICK_SOURCE_DIR) / "models" / "qr_unet_w8d5.json";
 
@@ -56,7 +48,8 @@ TEST_F(ModelInputsTest, AWrongOnnxSha256IsRefusedNamingBothHashes) {
   const std::string wrong(64, 'a');
   sidecar["onnx_sha256"] = wrong;
   WriteJsonAtomic(root_ / "model.json", sidecar);
-  const std::string message = Message([&] { MakeLearnedSegmenter("model:" + (root_ / "model.json").string()); });
+  const std::string message =
+      InputErrorMessage([&] { MakeLearnedSegmenter("model:" + (root_ / "model.json").string()); });
   EXPECT_NE(message.find("has SHA-256 84b7d7f75074f98bda4dbe64213211277e5c4e28a383494c93225f0b74df8a50"),
             std::string::npos)
       << message;
@@ -70,13 +63,15 @@ TEST_F(ModelInputsTest, AWrongOnnxSha256IsRefusedNamingBothHashes) {
     onnx.seekp(1000);
     onnx.put('\x5a');
   }
-  EXPECT_NE(Message([&] { MakeLearnedSegmenter("model:" + (root_ / "model.json").string()); }).find("SHA-256"),
-            std::string::npos);
+  EXPECT_NE(
+      InputErrorMessage([&] { MakeLearnedSegmenter("model:" + (root_ / "model.json").string()); }).find("SHA-256"),
+      std::string::npos);
 
   sidecar["onnx_sha256"] = "84B7";
   WriteJsonAtomic(root_ / "model.json", sidecar);
-  EXPECT_NE(Message([&] { ReadModelSidecar(root_ / "model.json"); }).find("expected 64 lower-case hex digits"),
-            std::string::npos);
+  EXPECT_NE(
+      InputErrorMessage([&] { ReadModelSidecar(root_ / "model.json"); }).find("expected 64 lower-case hex digits"),
+      std::string::npos);
 }
 
 class RunFramesTest : public ModelInputsTest {
@@ -94,7 +89,7 @@ class RunFramesTest : public ModelInputsTest {
 TEST_F(RunFramesTest, AGapIsRefusedBeforeAnyFrameIsRead) {
   MakeRun(4);
   fs::remove(root_ / "frames" / "000001.png");
-  const std::string message = Message([&] { OpenRunFolderFrames(root_); });
+  const std::string message = InputErrorMessage([&] { OpenRunFolderFrames(root_); });
   EXPECT_NE(message.find("000001.png' is missing"), std::string::npos) << message;
 }
 
@@ -112,7 +107,7 @@ TEST_F(RunFramesTest, AForgedPngHeaderIsAnInputErrorNamingTheFrame) {
   Frame frame;
   ASSERT_TRUE(source->Next(&frame));
   EXPECT_EQ(frame.index, 0);
-  const std::string message = Message([&] { source->Next(&frame); });
+  const std::string message = InputErrorMessage([&] { source->Next(&frame); });
   EXPECT_NE(message.find(forged.string() + "' claims 100000 x 100000 pixels"), std::string::npos) << message;
 }
 

@@ -12,20 +12,12 @@
 #include "estimator/detections_io.h"
 #include "estimator/estimate_io.h"
 #include "estimator/pose/site_map.h"
+#include "tests/support/input_error_message.h"
 
 namespace fs = std::filesystem;
 
 namespace yardstick {
 namespace {
-
-std::string Message(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
-}
 
 TEST(BackHalfInputCapsTest, DevicesAndFifosAreRefusedByName) {
   const fs::path fifo = fs::temp_directory_path() / ("yardstick_input_caps_" + std::to_string(::getpid()));
@@ -33,10 +25,12 @@ TEST(BackHalfInputCapsTest, DevicesAndFifosAreRefusedByName) {
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   for (const fs::path& bad : {fs::path("/dev/zero"), fifo}) {
     const std::string kind = bad == fifo ? "is a FIFO" : "is a character device";
-    EXPECT_NE(Message([&] { ReadDetectionsFile(bad); }).find("detections file '" + bad.string() + "' " + kind),
+    EXPECT_NE(
+        InputErrorMessage([&] { ReadDetectionsFile(bad); }).find("detections file '" + bad.string() + "' " + kind),
+        std::string::npos);
+    EXPECT_NE(InputErrorMessage([&] { ReadEstimatedPositions(bad); }).find("'" + bad.string() + "' " + kind),
               std::string::npos);
-    EXPECT_NE(Message([&] { ReadEstimatedPositions(bad); }).find("'" + bad.string() + "' " + kind), std::string::npos);
-    EXPECT_NE(Message([&] { ReadSiteMap(bad); }).find("'" + bad.string() + "' " + kind), std::string::npos);
+    EXPECT_NE(InputErrorMessage([&] { ReadSiteMap(bad); }).find("'" + bad.string() + "' " + kind), std::string::npos);
   }
   fs::remove(fifo);
 }
