@@ -18,6 +18,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libzxing-dev
   libdeflate-dev
+  libssl-dev  # libcrypto: SHA-256 of a model file against its sidecar
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
   libtbb-dev
   libnanoflann-dev
