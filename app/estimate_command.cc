@@ -28,6 +28,7 @@ struct EstimateFlags {
   std::string segmenter = "classical", keypoints = "datazone", pnp = "ippe", method = "paper", position;
   bool no_dbscan = false, no_correction = false, quiet = false, keypoints_given = false;
   bool disambiguate = false, refine_pose = false, fuse_code_pose = false, consensus = false, all_references = false;
+  bool calibrate = false, no_calibrate = false, fixed_readout = false;
   double inventory_side_m = 0.2, fps = 30.0;
   int jobs = 0;
   EstimatorOptions options;
@@ -54,6 +55,9 @@ int RunEstimate(EstimateFlags& flags) {
   if (!flags.site_map.empty()) options.references.site_map = ReadSiteMap(flags.site_map);
   options.inventory_side_m = flags.inventory_side_m;
   if (flags.refine_pose) options.refine_pose = true;
+  if (flags.calibrate) options.self_calibrate = true;
+  if (flags.no_calibrate) options.self_calibrate = false;
+  if (flags.fixed_readout) options.calibration.estimate_readout = false;
   options.num_threads = flags.jobs;
   options.Check();
   const std::vector<FlagPath> outputs = {{"--out", flags.out}, {"--detections-out", flags.detections_out}};
@@ -137,6 +141,18 @@ void RegisterEstimateCommand(CLI::App& app, CommandAction& action) {
                 "Add each inventory code's own PnP distance (its side known) to --position reprojection");
   cmd->add_flag("--consensus", flags->consensus,
                 "Drop frames whose centre residual is an outlier at the --position reprojection solution, solve again");
+  cmd->add_flag("--calibrate", flags->calibrate,
+                "Estimate fx fy cx cy k1 k2 from the flight's own codes (planar targets with pattern points) "
+                "and use that camera; the calibration and its covariance go into estimate.json (on in --method best)");
+  cmd->add_flag("--no-calibrate", flags->no_calibrate, "Trust camera.yaml as given (turns --method best's --calibrate off)");
+  cmd->add_option("--calibration-views", flags->options.calibration.max_views,
+                  "--calibrate: at most this many code views, evenly spaced over the flight (0 = all)")
+      ->capture_default_str();
+  cmd->add_option("--readout", flags->options.calibration.readout_s,
+                  "--calibrate: the rolling shutter's readout, seconds from the first row to the last (the start of its "
+                  "estimate; 0 = global shutter)")
+      ->capture_default_str();
+  cmd->add_flag("--fixed-readout", flags->fixed_readout, "--calibrate: hold --readout instead of estimating it");
   cmd->add_flag("--all-references", flags->all_references,
                 "Solve each frame's pose from every decoded ground code at once, not only the largest");
   cmd->add_option(

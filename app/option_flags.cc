@@ -28,6 +28,8 @@ constexpr FieldFlag kFieldFlags[] = {
     {"estimate", "inventory_side_m", "--inventory-side"},
     {"estimate", "fuse_code_pose", "--fuse-code-pose"},
     {"estimate", "reprojection_consensus", "--consensus"},
+    {"estimate", "calibration_max_views", "--calibration-views"},
+    {"estimate", "calibration_readout_s", "--readout"},
     {"train", "dataset", "--dataset"},
     {"train", "out", "--out"},
     {"train", "arch", "--arch"},

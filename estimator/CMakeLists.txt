@@ -1,6 +1,7 @@
 # The back half: detections -> drone poses (pose/) -> DBSCAN, rays, positions (position/).
 # One file per line, sorted.
 add_library(yardstick_estimator
+  calibration/self_calibration.cc
   detections_io.cc
   estimate_io.cc
   estimate_stages.cc
@@ -18,8 +19,9 @@ add_library(yardstick_estimator
 )
 add_library(yardstick::estimator ALIAS yardstick_estimator)
 find_package(Threads REQUIRED)
-# Ceres (pose refinement, reprojection position): only pose/pose_refinement.cc and
-# position/reprojection_position.cc include its headers.
+# Ceres (self-calibration, pose refinement, reprojection position): only
+# calibration/self_calibration.cc, pose/pose_refinement.cc and position/reprojection_position.cc
+# include its headers.
 find_package(Ceres REQUIRED)
 target_link_libraries(yardstick_estimator
   PUBLIC yardstick::core Eigen3::Eigen nlohmann_json::nlohmann_json opencv_core

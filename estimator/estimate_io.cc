@@ -22,6 +22,41 @@ Json Vector(const Eigen::Vector3d& v, const char* what) {
   return Json::array({Finite(v.x(), what), Finite(v.y(), what), Finite(v.z(), what)});
 }
 
+Json IntrinsicsJson(const CameraModel& camera) {
+  const Vector6d v = IntrinsicsVector(camera);
+  return Json{{"fx", Finite(v[0], "fx")}, {"fy", Finite(v[1], "fy")}, {"cx", Finite(v[2], "cx")},
+              {"cy", Finite(v[3], "cy")}, {"k1", Finite(v[4], "k1")}, {"k2", Finite(v[5], "k2")}};
+}
+
+// --calibrate: the camera the flight gave beside the one supplied; covariance row-major over
+// (fx fy cx cy k1 k2), and its square-root diagonal as `sd`.
+Json CalibrationToJson(const SelfCalibration& c) {
+  Json out = Json::object();
+  out["status"] = ToString(c.status);
+  out["supplied"] = IntrinsicsJson(c.supplied);
+  out["views_usable"] = c.views_usable;
+  out["views_used"] = c.views_used;
+  if (!c.ok()) return out;
+  out["calibrated"] = IntrinsicsJson(c.camera);
+  const char* names[6] = {"fx", "fy", "cx", "cy", "k1", "k2"};
+  Json sd = Json::object(), covariance = Json::array();
+  for (int r = 0; r < 6; ++r) {
+    sd[names[r]] = Finite(std::sqrt(c.covariance(r, r)), "calibration sd");
+    for (int k = 0; k < 6; ++k) covariance.push_back(Finite(c.covariance(r, k), "calibration covariance"));
+  }
+  out["sd"] = std::move(sd);
+  out["covariance"] = std::move(covariance);
+  out["points_used"] = c.points_used;
+  out["points_dropped"] = c.points_dropped;
+  out["rms_supplied_px"] = Finite(c.rms_supplied_px, "rms_supplied_px");
+  out["rms_px"] = Finite(c.rms_px, "rms_px");
+  out["sigma_px"] = Finite(c.sigma_px, "sigma_px");
+  out["start"] = c.started_from_zhang ? "zhang" : "supplied";
+  out["readout_s"] = Finite(c.readout_s, "readout_s");
+  if (c.readout_estimated) out["readout_sd_s"] = Finite(c.readout_sd_s, "readout_sd_s");
+  return out;
+}
+
 }  // namespace
 
 Json EstimateToJson(const DetectionsHeader& header, const EstimatorOptions& options, const EstimateResult& result) {
@@ -44,6 +79,7 @@ Json EstimateToJson(const DetectionsHeader& header, const EstimatorOptions& opti
   variant["consensus"] = options.reprojection_consensus;
   variant["all_references"] = options.references.all_references;
   variant["site_map_references"] = options.references.site_map.size();
+  variant["calibrate"] = options.self_calibrate;
 
   int estimated = 0;
   for (const InventoryEstimate& e : result.inventory) estimated += e.status == InventoryStatus::kOk;
@@ -115,6 +151,7 @@ Json EstimateToJson(const DetectionsHeader& header, const EstimatorOptions& opti
   }
 
   Json out = Json::object();
+  if (result.calibration_attempted) out["calibration"] = CalibrationToJson(result.calibration);
   out["format"] = kEstimateFormat;
   out["version"] = kEstimateVersion;
   out["source"] = header.source;
@@ -133,6 +170,7 @@ Json TimingsToJson(const EstimateTimings& timings) {
   out["triangulation_ms"] = timings.triangulation_ms;
   out["disambiguation_ms"] = timings.disambiguation_ms;
   out["refinement_ms"] = timings.refinement_ms;
+  out["calibration_ms"] = timings.calibration_ms;
   out["back_half_ms"] = timings.total_ms;
   return out;
 }

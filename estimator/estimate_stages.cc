@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 #include "core/parallel_for.h"
 #include "estimator/pose/pose_ambiguity.h"
 #include "estimator/pose/pose_refinement.h"
@@ -53,6 +55,63 @@ PosedFrames PoseFrames(const std::vector<FrameDetections>& detections, const Cam
     }
   }
   return posed;
+}
+
+namespace {
+
+// The camera's angular and linear velocity at frame f in its own frame, from the posed frames
+// beside it; false when neither neighbour is posed.
+bool CameraMotion(const std::vector<FrameDetections>& detections, const std::vector<FrameEstimate>& frames, size_t f,
+                  Eigen::Vector3d* angular, Eigen::Vector3d* linear) {
+  auto posed = [&](size_t i) { return i < frames.size() && frames[i].pose.status == FramePoseStatus::kOk; };
+  const size_t a = f > 0 && posed(f - 1) ? f - 1 : f;
+  const size_t b = posed(f + 1) ? f + 1 : f;
+  const double dt = detections[b].timestamp_s - detections[a].timestamp_s;
+  if (a == b || !posed(a) || !posed(b) || !(dt > 0.0)) return false;
+  const Pose& Ta = frames[a].pose.T_world_camera;
+  const Pose& Tb = frames[b].pose.T_world_camera;
+  const Eigen::AngleAxisd rotation(Eigen::Matrix3d(Ta.linear().transpose() * Tb.linear()));
+  *angular = rotation.angle() * rotation.axis() / dt;
+  *linear = frames[f].pose.T_world_camera.linear().transpose() * (Tb.translation() - Ta.translation()) / dt;
+  return angular->allFinite() && linear->allFinite();
+}
+
+}  // namespace
+
+std::vector<CalibrationView> CalibrationViews(const std::vector<FrameDetections>& detections,
+                                              const PosedFrames& posed, const EstimatorOptions& options) {
+  const std::vector<ClassifiedCodes>& classified = posed.classified;
+  // One sheet per payload, numbered in payload order (deterministic, whatever the frame order).
+  std::map<std::string, int> sheet_of;
+  for (size_t f = 0; f < detections.size(); ++f) {
+    for (const ClassifiedCodes::Ground& g : classified[f].ground) sheet_of.emplace(detections[f].codes[g.code].payload, 0);
+    for (const ClassifiedCodes::Inventory& i : classified[f].inventory) sheet_of.emplace(i.payload, 0);
+  }
+  int next_sheet = 0;
+  for (auto& [payload, sheet] : sheet_of) sheet = next_sheet++;
+  std::vector<CalibrationView> views;
+  for (size_t f = 0; f < detections.size(); ++f) {
+    Eigen::Vector3d angular = Eigen::Vector3d::Zero(), linear = Eigen::Vector3d::Zero();
+    if (!CameraMotion(detections, posed.frames, f, &angular, &linear)) angular = linear = Eigen::Vector3d::Zero();
+    std::vector<std::pair<int, double>> codes;  // (detection index, side in metres)
+    for (const ClassifiedCodes::Ground& g : classified[f].ground) codes.emplace_back(g.code, g.payload.side_mm / 1000.0);
+    for (const ClassifiedCodes::Inventory& i : classified[f].inventory) codes.emplace_back(i.code, options.inventory_side_m);
+    std::sort(codes.begin(), codes.end());
+    for (const auto& [code, side_m] : codes) {
+      const CodeDetection& detection = detections[f].codes[code];
+      if (detection.pattern_points.empty()) continue;
+      Correspondences points = KeypointCorrespondences(detection, KeypointSet::kPatterns, side_m);
+      CalibrationView view;
+      view.frame_index = detections[f].frame_index;
+      view.object = std::move(points.object);
+      view.image = std::move(points.image);
+      view.sheet = sheet_of.at(detection.payload);
+      view.angular_velocity = angular;
+      view.linear_velocity = linear;
+      views.push_back(std::move(view));
+    }
+  }
+  return views;
 }
 
 DisambiguationCounts DisambiguatePoses(std::vector<FrameEstimate>& frames) {

@@ -47,6 +47,13 @@ struct PosedFrames {
 PosedFrames PoseFrames(const std::vector<FrameDetections>& detections, const CameraModel& camera,
                        const EstimatorOptions& options);
 
+// Stage 1b (--calibrate): one CalibrationView per decoded code with pattern points in each
+// frame, ground and inventory codes alike (each code's side from its payload, or
+// options.inventory_side_m), in frame order, codes in detection order; each with the camera's
+// motion from its posed neighbour frames (central differences; zero without a posed neighbour).
+std::vector<CalibrationView> CalibrationViews(const std::vector<FrameDetections>& detections,
+                                              const PosedFrames& posed, const EstimatorOptions& options);
+
 struct DisambiguationCounts {
   int frames_with_alternative = 0;  // posed frames for which IPPE gave a second pose
   int alternatives_chosen = 0;      // ... where the choice over the flight took it over IPPE's best

@@ -32,6 +32,13 @@ void EstimatorOptions::Check() const {
   if (fuse_code_pose && position != PositionMethod::kReprojection) {
     throw OptionError("fuse_code_pose", "needs the reprojection position method");
   }
+  if (self_calibrate) {
+    try {
+      calibration.Check();
+    } catch (const OptionError& e) {
+      throw OptionError("calibration_" + e.field(), e.problem());
+    }
+  }
   if (reprojection_consensus && position != PositionMethod::kReprojection) {
     throw OptionError("reprojection_consensus", "needs the reprojection position method");
   }
@@ -64,6 +71,7 @@ void ApplyMethodPreset(std::string_view method, EstimatorOptions& options) {
     options.fuse_code_pose = false;
     options.reprojection_consensus = false;
     options.references.all_references = false;
+    options.self_calibrate = false;
     return;
   }
   if (method == "best") {
@@ -76,6 +84,7 @@ void ApplyMethodPreset(std::string_view method, EstimatorOptions& options) {
     options.fuse_code_pose = true;
     options.reprojection_consensus = true;
     options.references.all_references = true;
+    options.self_calibrate = true;
     return;
   }
   throw InputError("--method: '" + std::string(method) + "' is not one of paper, best");
@@ -113,17 +122,26 @@ EstimateResult EstimatePositions(const DetectionsHeader& header, const std::vect
                                  const EstimatorOptions& options) {
   options.Check();
   header.camera.Check();
-  const CameraModel& camera = header.camera;
+  CameraModel camera = header.camera;
   const Clock::time_point start = Clock::now();
 
   EstimateResult result;
   result.pnp_used = EffectivePnpMethod(options.pnp, options.keypoints);
   PosedFrames posed = PoseFrames(frames, camera, options);
+  const Clock::time_point first_posed_at = Clock::now();
+  if (options.self_calibrate) {
+    result.calibration_attempted = true;
+    result.calibration = SelfCalibrate(CalibrationViews(frames, posed, options), camera, options.calibration);
+    if (result.calibration.ok()) {
+      camera = result.calibration.camera;
+      posed = PoseFrames(frames, camera, options);
+    }
+  }
+  const Clock::time_point calibrated_at = Clock::now();
   result.frames = std::move(posed.frames);
   result.frames_with_pose = posed.frames_with_pose;
   result.payloads_outside_schema = posed.payloads_outside_schema;
   result.duplicate_detections = posed.duplicate_detections;
-  const Clock::time_point posed_at = Clock::now();
 
   if (options.disambiguate_pose) {
     const DisambiguationCounts counts = DisambiguatePoses(result.frames);
@@ -142,8 +160,9 @@ EstimateResult EstimatePositions(const DetectionsHeader& header, const std::vect
   }
 
   const Clock::time_point end = Clock::now();
-  result.timings.pose_ms = Ms(start, posed_at);
-  result.timings.disambiguation_ms = Ms(posed_at, disambiguated);
+  result.timings.pose_ms = Ms(start, first_posed_at);
+  result.timings.calibration_ms = Ms(first_posed_at, calibrated_at);
+  result.timings.disambiguation_ms = Ms(calibrated_at, disambiguated);
   result.timings.refinement_ms = Ms(disambiguated, refined_at);
   result.timings.total_ms = Ms(start, end);
   return result;

@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 
 #include "core/pose.h"
+#include "estimator/calibration/self_calibration.h"
 #include "estimator/detection.h"
 #include "estimator/pose/drone_pose.h"
 #include "estimator/pose/pnp.h"
@@ -57,6 +58,11 @@ struct EstimatorOptions {
   // poses for codes on walls or racks (estimator/site_map.h).
   ReferenceOptions references;
   double inventory_side_m = 0.2;  // --inventory-side: the symbol side of the inventory codes
+  // --calibrate: the intrinsics (fx fy cx cy k1 k2) estimated from the flight's own codes
+  // (self_calibration.h) before the poses; every later stage uses the calibrated camera. Needs
+  // pattern points (any --keypoints: the calibration reads them from the detections).
+  bool self_calibrate = false;
+  SelfCalibrationOptions calibration;
   // Report IPPE's second pose per frame even without disambiguation (eval's flip rate). Never
   // changes an estimate.
   bool keep_pose_alternatives = false;
@@ -118,6 +124,7 @@ struct EstimateTimings {
   double triangulation_ms = 0.0;  // the position step, whichever method
   double disambiguation_ms = 0.0;
   double refinement_ms = 0.0;  // Ceres pose refinement / pose covariances
+  double calibration_ms = 0.0;  // --calibrate, and posing the frames again with its camera
   double total_ms = 0.0;
 };
 
@@ -131,6 +138,9 @@ struct EstimateResult {
   int frames_with_alternative = 0;  // IPPE gave a second pose (with disambiguation)
   int alternatives_chosen = 0;      // ... and the disambiguation took it over IPPE's best
   double pose_sigma_px = 0.0;       // pooled raw-pixel noise of the ground-code fits (covariances)
+  // --calibrate: what the flight gave (calibration.camera is the camera every stage used when ok).
+  bool calibration_attempted = false;
+  SelfCalibration calibration;
   EstimateTimings timings;          // not deterministic; written apart
 };
 

@@ -12,6 +12,7 @@ yardstick_add_test(estimator_test
     position_estimator_test.cc
     ray_least_squares_test.cc
     reprojection_position_test.cc
+    self_calibration_test.cc
     site_map_test.cc
     triangulation_test.cc
   LIBS yardstick::testing yardstick::estimator yardstick::core)

@@ -4,7 +4,10 @@
 
 #include <Eigen/Cholesky>
 
+#include <random>
+
 #include "core/error.h"
+#include "core/payload.h"
 #include "estimator/estimate_io.h"
 #include "tests/support/synthetic_detections.h"
 
@@ -331,6 +334,77 @@ TEST(PositionEstimatorTest, OwnCodePoseOptionsAreChecked) {
   EXPECT_TRUE(options.fuse_code_pose && options.reprojection_consensus && options.references.all_references);
   ApplyMethodPreset("paper", options);
   EXPECT_FALSE(options.fuse_code_pose || options.reprojection_consensus || options.references.all_references);
+}
+
+}  // namespace
+}  // namespace yardstick
+
+namespace yardstick {
+namespace {
+
+// --calibrate end to end: a flight past the ground code and upright codes at many azimuths,
+// every code with pattern points, the camera supplied 3% off. The calibration comes back in the
+// result, and every later stage uses it: the positions beat those of the supplied camera.
+TEST(PositionEstimatorTest, SelfCalibrationIsUsedDownstream) {
+  testing::SyntheticScene scene;
+  scene.T_world_camera = testing::OrbitPoses(240, 0.8, 1.3, 0.0, 360.0, 1.6);
+  for (int k = 0; k < 8; ++k) {
+    const double a = 2.0 * M_PI * k / 8.0 + 0.3;
+    scene.inventory.push_back({"YS1:I:C" + std::to_string(k), Eigen::Vector3d(2.2 * std::cos(a), 2.2 * std::sin(a), 0.6 + 0.1 * k)});
+  }
+  scene.camera.distortion = {-0.05, 0.01, 0, 0, 0};
+  std::vector<FrameDetections> frames = testing::SyntheticDetections(scene);
+  std::mt19937_64 rng(5);
+  const Pose T_world_ground = GroundMarkerPose(scene.ground);
+  for (size_t f = 0; f < frames.size(); ++f) {
+    const Pose T_camera_world = scene.T_world_camera[f].inverse(Eigen::Isometry);
+    for (CodeDetection& code : frames[f].codes) {
+      Pose T_world_marker = T_world_ground;
+      for (const testing::SyntheticInventory& item : scene.inventory) {
+        if (item.payload == code.payload) T_world_marker = testing::InventoryMarkerPose(item.position);
+      }
+      testing::AddPatternPoints(scene.camera, T_camera_world * T_world_marker, 0.2, 0.15, rng, code);
+    }
+  }
+  DetectionsHeader header = testing::SyntheticHeader(scene);
+  header.camera.fx *= 1.03;
+  header.camera.fy *= 1.03;
+  header.camera.cx += 10.0;
+  header.camera.distortion[0] = -0.04;
+
+  EstimatorOptions options;
+  ApplyMethodPreset("best", options);
+  ASSERT_TRUE(options.self_calibrate);
+  const EstimateResult calibrated = EstimatePositions(header, frames, options);
+  options.self_calibrate = false;
+  const EstimateResult supplied = EstimatePositions(header, frames, options);
+  ASSERT_TRUE(calibrated.calibration_attempted);
+  EXPECT_FALSE(supplied.calibration_attempted);
+  ASSERT_TRUE(calibrated.calibration.ok()) << ToString(calibrated.calibration.status);
+  EXPECT_EQ(calibrated.calibration.supplied.fx, header.camera.fx);
+  EXPECT_LT(std::abs(calibrated.calibration.camera.fx / scene.camera.fx - 1.0), 0.003);
+  EXPECT_GT(calibrated.calibration.views_usable, 240);  // the upright codes count, not only the floor's
+  EXPECT_GT(calibrated.timings.calibration_ms, 0.0);
+
+  double error_calibrated = 0.0, error_supplied = 0.0;
+  for (const testing::SyntheticInventory& item : scene.inventory) {
+    const InventoryEstimate& c = Find(calibrated, item.payload);
+    const InventoryEstimate& s = Find(supplied, item.payload);
+    ASSERT_EQ(c.status, InventoryStatus::kOk) << item.payload;
+    ASSERT_EQ(s.status, InventoryStatus::kOk) << item.payload;
+    error_calibrated += (c.position - item.position).norm();
+    error_supplied += (s.position - item.position).norm();
+  }
+  EXPECT_LT(error_calibrated, 0.5 * error_supplied);
+
+  // In estimate.json: both cameras, the covariance, the readout.
+  const Json doc = EstimateToJson(header, options, calibrated);
+  ASSERT_TRUE(doc.contains("calibration"));
+  EXPECT_EQ(doc["calibration"]["status"], "ok");
+  EXPECT_EQ(doc["calibration"]["covariance"].size(), 36u);
+  EXPECT_DOUBLE_EQ(doc["calibration"]["calibrated"]["fx"].get<double>(), calibrated.calibration.camera.fx);
+  EXPECT_DOUBLE_EQ(doc["calibration"]["supplied"]["fx"].get<double>(), header.camera.fx);
+  EXPECT_TRUE(doc["calibration"].contains("readout_s"));
 }
 
 }  // namespace
