@@ -1,9 +1,14 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "app/command.h"
 #include "core/error.h"
@@ -29,6 +34,7 @@ struct EstimateFlags {
   bool no_dbscan = false, no_correction = false, quiet = false, keypoints_given = false;
   bool disambiguate = false, refine_pose = false, fuse_code_pose = false, consensus = false, all_references = false;
   bool calibrate = false, no_calibrate = false, fixed_readout = false;
+  std::string reference_sd;
   double inventory_side_m = 0.2, fps = 30.0;
   int jobs = 0;
   EstimatorOptions options;
@@ -58,6 +64,7 @@ int RunEstimate(EstimateFlags& flags) {
   if (flags.calibrate) options.self_calibrate = true;
   if (flags.no_calibrate) options.self_calibrate = false;
   if (flags.fixed_readout) options.calibration.estimate_readout = false;
+  if (!flags.reference_sd.empty()) options.reference_prior = ParseReferencePrior(flags.reference_sd);
   options.num_threads = flags.jobs;
   options.Check();
   const std::vector<FlagPath> outputs = {{"--out", flags.out}, {"--detections-out", flags.detections_out}};
@@ -153,6 +160,9 @@ void RegisterEstimateCommand(CLI::App& app, CommandAction& action) {
                   "estimate; 0 = global shutter)")
       ->capture_default_str();
   cmd->add_flag("--fixed-readout", flags->fixed_readout, "--calibrate: hold --readout instead of estimating it");
+  cmd->add_option("--reference-sd", flags->reference_sd,
+                  "POS_M,HEIGHT_M,YAW_DEG,TILT_DEG,PRINT_SCALE: the reference code's survey and print tolerances, "
+                  "added to each code's covariance (--method best: 0.005,0.002,1,0.3,0.01; 0,0,0,0,0 = none)");
   cmd->add_flag("--all-references", flags->all_references,
                 "Solve each frame's pose from every decoded ground code at once, not only the largest");
   cmd->add_option(

@@ -32,7 +32,7 @@ int RunScore(const ScoreFlags& flags) {
 
 struct AblationFlags {
   std::vector<std::string> runs;
-  std::string out, pnp = "epnp,ippe", segmenter = "classical";
+  std::string out, pnp = "epnp,ippe", segmenter = "classical", reference_sd;
   int jobs = 0;
   bool quiet = false, overwrite = false;
   AblationOptions options;
@@ -40,6 +40,7 @@ struct AblationFlags {
 
 int RunAblationCommand(AblationFlags& flags) {
   flags.options.pnp = ParsePnpMethodList(flags.pnp);
+  if (!flags.reference_sd.empty()) flags.options.reference_prior = ParseReferencePrior(flags.reference_sd);
   flags.options.Check();
   CheckOutputDirectory(flags.out, flags.overwrite, "--out");
   for (const std::string& run : flags.runs) CheckOutputsApart({{"--out", flags.out}}, {{"--run", run}});
@@ -116,6 +117,10 @@ void RegisterEvalCommand(CLI::App& app, CommandAction& action) {
       ->default_str("classical");
   ablation->add_option("--dbscan-eps", ablation_flags->options.dbscan_eps, "DBSCAN radius, metres")->default_val(0.2);
   ablation->add_option("--dbscan-min-pts", ablation_flags->options.dbscan_min_pts, "DBSCAN minPts")->default_val(3);
+  ablation->add_option("--reference-sd", ablation_flags->reference_sd,
+                       "POS_M,HEIGHT_M,YAW_DEG,TILT_DEG,PRINT_SCALE: the reference code's survey and print "
+                       "tolerances, the best row's covariance prior (default the typical 0.005,0.002,1,0.3,0.01; "
+                       "0,0,0,0,0 for an exact world such as paper_yard)");
   ablation->add_option("--jobs", ablation_flags->jobs, "Worker threads, 0 = all cores")->default_val(0);
   ablation->add_flag("--overwrite", ablation_flags->overwrite, "Replace an existing report folder");
   ablation->add_flag("--quiet", ablation_flags->quiet, "No progress line");

@@ -13,6 +13,7 @@ add_library(yardstick_estimator
   position/code_centre.cc
   position/dbscan.cc
   position/ray_least_squares.cc
+  position/reference_prior.cc
   position/reprojection_position.cc
   position/triangulation.cc
   position_estimator.cc

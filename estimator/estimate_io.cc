@@ -80,6 +80,12 @@ Json EstimateToJson(const DetectionsHeader& header, const EstimatorOptions& opti
   variant["all_references"] = options.references.all_references;
   variant["site_map_references"] = options.references.site_map.size();
   variant["calibrate"] = options.self_calibrate;
+  if (options.reference_prior.enabled()) {
+    const ReferencePrior& r = options.reference_prior;
+    variant["reference_sd"] = {{"position_m", r.position_sd_m}, {"height_m", r.height_sd_m},
+                               {"yaw_deg", r.yaw_sd_deg}, {"tilt_deg", r.tilt_sd_deg},
+                               {"print_scale", r.print_scale_sd}};
+  }
 
   int estimated = 0;
   for (const InventoryEstimate& e : result.inventory) estimated += e.status == InventoryStatus::kOk;

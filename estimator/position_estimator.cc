@@ -1,7 +1,9 @@
 #include "estimator/position_estimator.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
 
 #include "core/error.h"
 #include "core/option_error.h"
@@ -31,6 +33,11 @@ void EstimatorOptions::Check() const {
   }
   if (fuse_code_pose && position != PositionMethod::kReprojection) {
     throw OptionError("fuse_code_pose", "needs the reprojection position method");
+  }
+  try {
+    reference_prior.Check();
+  } catch (const OptionError& e) {
+    throw OptionError("reference_prior_" + e.field(), e.problem());
   }
   if (self_calibrate) {
     try {
@@ -72,6 +79,7 @@ void ApplyMethodPreset(std::string_view method, EstimatorOptions& options) {
     options.reprojection_consensus = false;
     options.references.all_references = false;
     options.self_calibrate = false;
+    options.reference_prior = ReferencePrior{};
     return;
   }
   if (method == "best") {
@@ -85,6 +93,7 @@ void ApplyMethodPreset(std::string_view method, EstimatorOptions& options) {
     options.reprojection_consensus = true;
     options.references.all_references = true;
     options.self_calibrate = true;
+    options.reference_prior = TypicalReferencePrior();
     return;
   }
   throw InputError("--method: '" + std::string(method) + "' is not one of paper, best");
@@ -157,6 +166,23 @@ EstimateResult EstimatePositions(const DetectionsHeader& header, const std::vect
 
   for (const auto& [payload, sightings] : posed.sightings) {
     result.inventory.push_back(LocateCode(payload, sightings, frames, camera, options, result.frames, result.timings));
+  }
+  if (options.reference_prior.enabled()) {
+    // The reference code the most frames were posed from (ties: the first payload in order).
+    std::map<std::string, std::pair<int, Eigen::Vector3d>> used;
+    for (const FrameEstimate& f : result.frames) {
+      if (f.pose.status != FramePoseStatus::kOk) continue;
+      auto& [count, centre] = used[f.pose.ground_payload];
+      ++count;
+      centre = f.pose.T_world_marker.translation();
+    }
+    const auto reference = std::max_element(used.begin(), used.end(), [](const auto& a, const auto& b) {
+      return a.second.first < b.second.first;
+    });
+    for (InventoryEstimate& code : result.inventory) {
+      if (reference == used.end() || code.status != InventoryStatus::kOk || !code.has_covariance) continue;
+      code.covariance += ReferencePriorCovariance(options.reference_prior, code.position - reference->second.second);
+    }
   }
 
   const Clock::time_point end = Clock::now();

@@ -16,6 +16,7 @@
 #include "estimator/detection.h"
 #include "estimator/pose/drone_pose.h"
 #include "estimator/pose/pnp.h"
+#include "estimator/position/reference_prior.h"
 
 namespace yardstick {
 
@@ -63,6 +64,9 @@ struct EstimatorOptions {
   // pattern points (any --keypoints: the calibration reads them from the detections).
   bool self_calibrate = false;
   SelfCalibrationOptions calibration;
+  // --reference-sd: the reference code's survey and print tolerances, added to every located
+  // code's covariance (reference_prior.h); none by default, the typical ones in --method best.
+  ReferencePrior reference_prior;
   // Report IPPE's second pose per frame even without disambiguation (eval's flip rate). Never
   // changes an estimate.
   bool keep_pose_alternatives = false;

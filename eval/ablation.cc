@@ -162,7 +162,10 @@ std::vector<BeyondPaperRow> BeyondPaperRows(const AblationOptions& options) {
   o.reprojection_consensus = true;
   add("+ reprojection consensus", "consensus");
   o.references.all_references = true;
-  add("+ every reference code (best)", "best");
+  add("+ every reference code", "all_references");
+  o.self_calibrate = true;
+  o.reference_prior = options.reference_prior;
+  add("+ self-calibration, survey prior (best)", "best");
   return rows;
 }
 

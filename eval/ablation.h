@@ -12,6 +12,7 @@
 #include "estimator/detection.h"
 #include "estimator/pose/pnp.h"
 #include "estimator/position_estimator.h"
+#include "estimator/position/reference_prior.h"
 #include "eval/pair_errors.h"
 #include "eval/run_truth.h"
 #include "eval/score.h"
@@ -70,6 +71,9 @@ struct AblationOptions {
   // Fig. 13's sample: about this many ray pairs per solver, spread over the located codes (at
   // least 20 a code), so a long flight's pairs stay plottable.
   int pair_sample_points = 20000;
+  // The best row's survey and print tolerances of the reference code (--reference-sd): the
+  // typical ones, unless the world is known to be exact (paper_yard: 0,0,0,0,0).
+  ReferencePrior reference_prior = TypicalReferencePrior();
   void Check() const;
 };
 

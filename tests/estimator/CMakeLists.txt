@@ -11,6 +11,7 @@ yardstick_add_test(estimator_test
     pose_refinement_test.cc
     position_estimator_test.cc
     ray_least_squares_test.cc
+    reference_prior_test.cc
     reprojection_position_test.cc
     self_calibration_test.cc
     site_map_test.cc
