@@ -8,5 +8,6 @@ cd "$(dirname "$0")/.."
 out=${1:-out/nightly}
 scripts/build.sh
 build/yardstick render --scene scenes/paper_yard.yaml --out "$out/run" --frames 300 --seed 3 --overwrite --quiet
-build/yardstick eval ablation --run "$out/run" --out "$out/report" --pnp epnp,ippe --overwrite --quiet
+# paper_yard is an exact world: no survey tolerance in the best row's covariance.
+build/yardstick eval ablation --run "$out/run" --out "$out/report" --pnp epnp,ippe --reference-sd 0,0,0,0,0 --overwrite --quiet
 build/yardstick check --report "$out/report" --baseline eval/baselines/paper_yard.json
