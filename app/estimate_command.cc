@@ -33,7 +33,7 @@ struct EstimateFlags {
   std::string segmenter = "classical", keypoints = "datazone", pnp = "ippe", method = "paper", position;
   bool no_dbscan = false, no_correction = false, quiet = false, keypoints_given = false;
   bool disambiguate = false, refine_pose = false, fuse_code_pose = false, consensus = false, all_references = false;
-  bool calibrate = false, no_calibrate = false, fixed_readout = false;
+  bool calibrate = false, no_calibrate = false, fixed_readout = false, flat_sheets = false;
   std::string reference_sd;
   double inventory_side_m = 0.2, fps = 30.0;
   int jobs = 0;
@@ -64,6 +64,7 @@ int RunEstimate(EstimateFlags& flags) {
   if (flags.calibrate) options.self_calibrate = true;
   if (flags.no_calibrate) options.self_calibrate = false;
   if (flags.fixed_readout) options.calibration.estimate_readout = false;
+  if (flags.flat_sheets) options.calibration.estimate_sheet_bend = false;
   if (!flags.reference_sd.empty()) options.reference_prior = ParseReferencePrior(flags.reference_sd);
   options.num_threads = flags.jobs;
   options.Check();
@@ -160,6 +161,8 @@ void RegisterEstimateCommand(CLI::App& app, CommandAction& action) {
                   "estimate; 0 = global shutter)")
       ->capture_default_str();
   cmd->add_flag("--fixed-readout", flags->fixed_readout, "--calibrate: hold --readout instead of estimating it");
+  cmd->add_flag("--flat-sheets", flags->flat_sheets,
+                "--calibrate: take every code for flat instead of estimating each sheet's curl");
   cmd->add_option("--reference-sd", flags->reference_sd,
                   "POS_M,HEIGHT_M,YAW_DEG,TILT_DEG,PRINT_SCALE: the reference code's survey and print tolerances, "
                   "added to each code's covariance (--method best: 0.005,0.002,1,0.3,0.01; 0,0,0,0,0 = none)");

@@ -7,6 +7,8 @@
 
 #include <Eigen/Cholesky>
 
+#include "core/payload.h"
+#include "core/pose.h"
 #include "core/statistics.h"
 #include "core/string_printf.h"
 
@@ -54,7 +56,30 @@ std::vector<EstimatedPosition> ToEstimatedPositions(const std::vector<InventoryE
   return estimated;
 }
 
+Eigen::Vector3d ReferenceFloorPosition(const Pose& T_world_true, double true_side_m, const Pose& T_world_surveyed,
+                                       double surveyed_side_m, const Eigen::Vector3d& p_world) {
+  const Eigen::Vector3d in_marker = T_world_true.inverse(Eigen::Isometry) * p_world;
+  return T_world_surveyed * (in_marker * (surveyed_side_m / true_side_m));
+}
+
 ScoreReport ScoreEstimate(const std::vector<TruthMarker>& truth, const std::vector<EstimatedPosition>& estimate) {
+  // The first ground code is the reference of the floor; none when it agrees with its payload.
+  std::optional<std::pair<Pose, double>> surveyed;
+  const TruthMarker* reference = nullptr;
+  for (const TruthMarker& marker : truth) {
+    if (!marker.ground) continue;
+    const PayloadParseResult parsed = ParsePayload(marker.payload);
+    if (!parsed.payload || parsed.payload->kind != PayloadKind::kGround) break;
+    const GroundPayload& payload = parsed.payload->ground;
+    const Pose T_surveyed = GroundMarkerPose(payload);
+    const double side = payload.side_mm / 1000.0;
+    if (!T_surveyed.isApprox(marker.T_world_marker, 1e-12) || std::abs(side - marker.side_m) > 1e-12) {
+      surveyed.emplace(T_surveyed, side);
+      reference = &marker;
+    }
+    break;
+  }
+  std::vector<double> floors;
   std::map<std::string, const EstimatedPosition*> by_payload;
   for (const EstimatedPosition& code : estimate) by_payload[code.payload] = &code;
   ScoreReport report;
@@ -82,6 +107,14 @@ ScoreReport ScoreEstimate(const std::vector<TruthMarker>& truth, const std::vect
           }
         }
         errors.push_back(*score.error_m);
+        if (reference && marker.side_m > 0.0) {
+          const Eigen::Vector3d p = marker.T_world_marker.translation();
+          score.reference_floor_m =
+              (ReferenceFloorPosition(reference->T_world_marker, reference->side_m, surveyed->first, surveyed->second, p) -
+               p)
+                  .norm();
+          floors.push_back(*score.reference_floor_m);
+        }
         if (marker.surveyed_position)
           score.surveyed_error_m = (found->second->position - *marker.surveyed_position).norm();
       }
@@ -91,6 +124,7 @@ ScoreReport ScoreEstimate(const std::vector<TruthMarker>& truth, const std::vect
   for (const EstimatedPosition& code : estimate) report.unknown_payloads += known.count(code.payload) == 0;
   report.errors = ComputeErrorStats(errors);
   report.surveyed_errors = SurveyedErrorStats(report.codes);
+  if (!floors.empty()) report.reference_floor = ComputeErrorStats(floors);
   return report;
 }
 
@@ -102,6 +136,7 @@ Json ScoreReportJson(const ScoreReport& report) {
                      {"status", code.status},
                      {"error_m", code.error_m ? Json(*code.error_m) : Json(nullptr)}});
     if (code.surveyed_error_m) codes.back()["surveyed_error_m"] = *code.surveyed_error_m;
+    if (code.reference_floor_m) codes.back()["reference_floor_m"] = *code.reference_floor_m;
   }
   const auto stats = [](const ErrorStats& e) {
     return Json{{"mean", e.mean}, {"sd", e.sd}, {"median", e.median}, {"p90", e.p90}, {"max", e.max}};
@@ -113,6 +148,7 @@ Json ScoreReportJson(const ScoreReport& report) {
               {"unknown_payloads", report.unknown_payloads},
               {"per_code", codes}};
   if (report.surveyed_errors) out["surveyed_error_m"] = stats(*report.surveyed_errors);
+  if (report.reference_floor) out["reference_floor_m"] = stats(*report.reference_floor);
   return out;
 }
 
@@ -130,6 +166,12 @@ std::string ScoreTable(const ScoreReport& report) {
   if (const std::optional<ErrorStats>& s = report.surveyed_errors) {
     table += StringPrintf("against the surveyed positions (%d codes): error mean %.4f m, SD %.4f m, median %.4f m\n",
                           s->count, s->mean, s->sd, s->median);
+  }
+  if (const std::optional<ErrorStats>& f = report.reference_floor) {
+    table += StringPrintf(
+        "reference floor (the reference code's survey and print errors alone, for a perfect estimator; %d codes): "
+        "mean %.4f m; this estimate is %.2fx it\n",
+        f->count, f->mean, e.mean / std::max(f->mean, 1e-12));
   }
   if (report.unknown_payloads > 0) {
     table += StringPrintf("%d estimated payloads match no marker of the run\n", report.unknown_payloads);

@@ -24,7 +24,18 @@ struct CodeScore {
   // e^T C^-1 e of the true error e under the estimate's covariance C, when it has one
   // (chi-square with 3 dof when C is calibrated: <= 7.815 inside the 95% ellipsoid).
   std::optional<double> mahalanobis2;
+  // The reference floor: where a perfect estimator would put this code given only the reference
+  // code's survey and print errors (its payload pose and side against its true ones), and how
+  // far that is from the truth. What no method can remove with one reference code; present when
+  // the run's first ground code is off its payload (ReferenceFloorPosition).
+  std::optional<double> reference_floor_m;
 };
+
+// A perfect estimator's position of a code truly at `p_world` when the reference code truly
+// lies at T_world_true with side true_side_m but its payload says T_world_surveyed and
+// surveyed_side_m: everything it measures relative to the code, scaled by the believed size.
+Eigen::Vector3d ReferenceFloorPosition(const Pose& T_world_true, double true_side_m, const Pose& T_world_surveyed,
+                                       double surveyed_side_m, const Eigen::Vector3d& p_world);
 
 // The 95% quantile of chi-square with 3 degrees of freedom.
 inline constexpr double kChiSquare3Dof95 = 7.815;
@@ -42,6 +53,7 @@ struct ScoreReport {
   std::vector<CodeScore> codes;               // one per inventory marker of the run, in markers.json order
   ErrorStats errors;                          // over the located codes
   std::optional<ErrorStats> surveyed_errors;  // SurveyedErrorStats(codes)
+  std::optional<ErrorStats> reference_floor;  // over the located codes that have one
   int unknown_payloads = 0;                   // estimated payloads that are no marker of the run
 };
 

@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 namespace yardstick {
 namespace {
 
@@ -68,6 +70,37 @@ TEST(ScoreTest, MahalanobisOfTheTrueErrorUnderTheCovariance) {
   EXPECT_NEAR(*report.codes[0].mahalanobis2, 4.0, 1e-9);
   EXPECT_LE(*report.codes[0].mahalanobis2, kChiSquare3Dof95);
   EXPECT_FALSE(report.codes[1].mahalanobis2.has_value());  // no covariance
+}
+
+}  // namespace
+}  // namespace yardstick
+
+namespace yardstick {
+namespace {
+
+// A reference code 1 degree off its payload's yaw and printed 1% too large: a code 2 m out along
+// x is floored where a perfect estimator would put it, about 2 m x 0.0175 sideways and 2 cm in.
+TEST(ScoreTest, ReferenceFloorOfASurveyedCodeOffItsPayload) {
+  TruthMarker ground = testing::Marker("G0", true, "YS1:G:0:+0:+0:+0:0:200", {0, 0, 0});
+  ground.T_world_marker.linear() = Eigen::AngleAxisd(M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  ground.side_m = 0.202;
+  const TruthMarker code = testing::Marker("I0", false, "YS1:I:A", {2, 0, 0});
+  EstimatedPosition e;
+  e.payload = "YS1:I:A";
+  e.status = "ok";
+  e.position = {2, 0.01, 0};
+  const ScoreReport report = ScoreEstimate({ground, code}, {e});
+  ASSERT_TRUE(report.codes[0].reference_floor_m.has_value());
+  const Eigen::Vector3d floored(2.0 * std::cos(M_PI / 180.0) / 1.01, -2.0 * std::sin(M_PI / 180.0) / 1.01, 0.0);
+  EXPECT_NEAR(*report.codes[0].reference_floor_m, (floored - Eigen::Vector3d(2, 0, 0)).norm(), 1e-9);
+  ASSERT_TRUE(report.reference_floor.has_value());
+  EXPECT_EQ(report.reference_floor->count, 1);
+  EXPECT_NE(ScoreTable(report).find("reference floor"), std::string::npos);
+  EXPECT_TRUE(ScoreReportJson(report).contains("reference_floor_m"));
+  // A reference exactly where its payload says has no floor.
+  const ScoreReport exact = ScoreEstimate({testing::Marker("G0", true, "YS1:G:0:+0:+0:+0:0:200", {0, 0, 0}), code}, {e});
+  EXPECT_FALSE(exact.codes[0].reference_floor_m.has_value());
+  EXPECT_FALSE(exact.reference_floor.has_value());
 }
 
 }  // namespace
