@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 
 #include "core/parallel_for.h"
@@ -377,6 +378,60 @@ InventoryEstimate LocateCode(const std::string& payload, const CodeSightings& si
   const InventoryStatus status = PositionFromRays(rays, detections, camera, options, frames, estimate);
   timings.triangulation_ms += Ms(t0, Clock::now());
   return finish(status);
+}
+
+void AddCalibrationCovariance(const std::vector<FrameDetections>& detections, const SelfCalibration& calibration, const EstimatorOptions& options,
+                              std::vector<InventoryEstimate>& inventory) {
+  if (!calibration.ok()) return;
+  const Eigen::LLT<Matrix6d> llt(calibration.covariance);
+  if (llt.info() != Eigen::Success) return;
+  const Matrix6d L = llt.matrixL();
+  EstimatorOptions rays = options;
+  rays.position = PositionMethod::kRays;
+  rays.refine_pose = false;
+  rays.disambiguate_pose = false;
+  rays.fuse_code_pose = false;
+  rays.reprojection_consensus = false;
+  rays.keep_pose_alternatives = false;
+  // Positions by the ray solve under a camera: the nominal one and one per column of L.
+  auto solve = [&](const CameraModel& camera) {
+    PosedFrames again = PoseFrames(detections, camera, rays);
+    EstimateTimings unused;
+    std::map<std::string, Eigen::Vector3d> positions;
+    for (const InventoryEstimate& code : inventory) {
+      if (code.status != InventoryStatus::kOk || !code.has_covariance) continue;
+      const auto sightings = again.sightings.find(code.payload);
+      if (sightings == again.sightings.end()) continue;
+      const InventoryEstimate e =
+          LocateCode(code.payload, sightings->second, detections, camera, rays, again.frames, unused);
+      if (e.status == InventoryStatus::kOk) positions[code.payload] = e.position;
+    }
+    return positions;
+  };
+  const std::map<std::string, Eigen::Vector3d> nominal = solve(calibration.camera);
+  std::map<std::string, Eigen::Matrix3d> added;
+  for (int k = 0; k < 6; ++k) {
+    CameraModel camera = calibration.camera;
+    const Vector6d shifted = IntrinsicsVector(camera) + L.col(k);
+    camera.fx = shifted[0];
+    camera.fy = shifted[1];
+    camera.cx = shifted[2];
+    camera.cy = shifted[3];
+    camera.distortion[0] = shifted[4];
+    camera.distortion[1] = shifted[5];
+    for (const auto& [payload, p] : solve(camera)) {
+      const auto base = nominal.find(payload);
+      if (base == nominal.end()) continue;
+      const Eigen::Vector3d J = p - base->second;
+      auto [it, inserted] = added.try_emplace(payload, Eigen::Matrix3d::Zero());
+      it->second += J * J.transpose();
+    }
+  }
+  for (InventoryEstimate& code : inventory) {
+    const auto it = added.find(code.payload);
+    if (it != added.end() && code.status == InventoryStatus::kOk && code.has_covariance && it->second.allFinite())
+      code.covariance += it->second;
+  }
 }
 
 }  // namespace yardstick

@@ -83,4 +83,12 @@ InventoryEstimate LocateCode(const std::string& payload, const CodeSightings& si
                              const EstimatorOptions& options, std::vector<FrameEstimate>& frames,
                              EstimateTimings& timings);
 
+// Stage 5 (--calibrate): the calibration's own uncertainty in each located code's covariance.
+// With its covariance L L^T, each column of L (one sigma along it) perturbs the calibrated
+// camera; the frames are posed again and each code solved by the O(n) rays (the same geometry,
+// a fraction of the cost), and the shifts of its position J_k add sum_k J_k J_k^T (first order).
+// Only codes with status ok and a covariance change.
+void AddCalibrationCovariance(const std::vector<FrameDetections>& detections, const SelfCalibration& calibration, const EstimatorOptions& options,
+                              std::vector<InventoryEstimate>& inventory);
+
 }  // namespace yardstick

@@ -167,6 +167,12 @@ EstimateResult EstimatePositions(const DetectionsHeader& header, const std::vect
   for (const auto& [payload, sightings] : posed.sightings) {
     result.inventory.push_back(LocateCode(payload, sightings, frames, camera, options, result.frames, result.timings));
   }
+  double propagation_ms = 0.0;
+  if (options.self_calibrate && result.calibration.ok() && options.calibration.propagate) {
+    const Clock::time_point t0 = Clock::now();
+    AddCalibrationCovariance(frames, result.calibration, options, result.inventory);
+    propagation_ms = Ms(t0, Clock::now());
+  }
   if (options.reference_prior.enabled()) {
     // The reference code the most frames were posed from (ties: the first payload in order).
     std::map<std::string, std::pair<int, Eigen::Vector3d>> used;
@@ -187,7 +193,7 @@ EstimateResult EstimatePositions(const DetectionsHeader& header, const std::vect
 
   const Clock::time_point end = Clock::now();
   result.timings.pose_ms = Ms(start, first_posed_at);
-  result.timings.calibration_ms = Ms(first_posed_at, calibrated_at);
+  result.timings.calibration_ms = Ms(first_posed_at, calibrated_at) + propagation_ms;
   result.timings.disambiguation_ms = Ms(calibrated_at, disambiguated);
   result.timings.refinement_ms = Ms(disambiguated, refined_at);
   result.timings.total_ms = Ms(start, end);

@@ -128,7 +128,7 @@ struct EstimateTimings {
   double triangulation_ms = 0.0;  // the position step, whichever method
   double disambiguation_ms = 0.0;
   double refinement_ms = 0.0;  // Ceres pose refinement / pose covariances
-  double calibration_ms = 0.0;  // --calibrate, and posing the frames again with its camera
+  double calibration_ms = 0.0;  // --calibrate: the calibration, posing again, its covariance in the positions
   double total_ms = 0.0;
 };
 

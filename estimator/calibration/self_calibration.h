@@ -55,6 +55,9 @@ struct SelfCalibrationOptions {
   // Each sheet's curvature c (1/m) estimated with the intrinsics: labels and cardboard faces curl
   // (docs/field-model.md §5), and a curl shared by every code biases a flat-target calibration.
   bool estimate_sheet_bend = true;
+  // The estimator adds the calibration's uncertainty to each located code's covariance
+  // (estimate_stages.h, AddCalibrationCovariance): six more pose-and-ray passes.
+  bool propagate = true;
   void Check() const;  // throws OptionError naming the field
 };
 

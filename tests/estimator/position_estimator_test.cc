@@ -397,6 +397,18 @@ TEST(PositionEstimatorTest, SelfCalibrationIsUsedDownstream) {
   }
   EXPECT_LT(error_calibrated, 0.5 * error_supplied);
 
+  // The calibration's own uncertainty widens every located code's covariance.
+  options.self_calibrate = true;
+  options.calibration.propagate = false;
+  const EstimateResult unpropagated = EstimatePositions(header, frames, options);
+  for (const testing::SyntheticInventory& item : scene.inventory) {
+    const InventoryEstimate& with = Find(calibrated, item.payload);
+    const InventoryEstimate& without = Find(unpropagated, item.payload);
+    ASSERT_TRUE(with.has_covariance && without.has_covariance);
+    EXPECT_EQ(with.position, without.position);  // positions do not depend on it
+    EXPECT_GT(with.covariance.trace(), without.covariance.trace()) << item.payload;
+  }
+
   // In estimate.json: both cameras, the covariance, the readout.
   const Json doc = EstimateToJson(header, options, calibrated);
   ASSERT_TRUE(doc.contains("calibration"));
