@@ -1,14 +1,9 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
-#include <cmath>
-#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <sstream>
-#include <string>
-#include <vector>
 
 #include "app/command.h"
 #include "core/error.h"
@@ -29,12 +24,10 @@ namespace yardstick {
 namespace {
 
 struct EstimateFlags {
-  std::string run, video, images, camera, from_detections, out, detections_out, site_map;
+  std::string run, video, images, camera, from_detections, out, detections_out, site_map, reference_sd, calibration;
   std::string segmenter = "classical", keypoints = "datazone", pnp = "ippe", method = "paper", position;
   bool no_dbscan = false, no_correction = false, quiet = false, keypoints_given = false;
   bool disambiguate = false, refine_pose = false, fuse_code_pose = false, consensus = false, all_references = false;
-  bool calibrate = false, no_calibrate = false, fixed_readout = false, flat_sheets = false;
-  std::string reference_sd;
   double inventory_side_m = 0.2, fps = 30.0;
   int jobs = 0;
   EstimatorOptions options;
@@ -61,10 +54,7 @@ int RunEstimate(EstimateFlags& flags) {
   if (!flags.site_map.empty()) options.references.site_map = ReadSiteMap(flags.site_map);
   options.inventory_side_m = flags.inventory_side_m;
   if (flags.refine_pose) options.refine_pose = true;
-  if (flags.calibrate) options.self_calibrate = true;
-  if (flags.no_calibrate) options.self_calibrate = false;
-  if (flags.fixed_readout) options.calibration.estimate_readout = false;
-  if (flags.flat_sheets) options.calibration.estimate_sheet_bend = false;
+  if (!flags.calibration.empty()) ApplyCalibrationMode(flags.calibration, options);
   if (!flags.reference_sd.empty()) options.reference_prior = ParseReferencePrior(flags.reference_sd);
   options.num_threads = flags.jobs;
   options.Check();
@@ -128,16 +118,13 @@ void RegisterEstimateCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("--pnp", flags->pnp, "epnp (the paper's) | ippe | ippe_square | sqpnp | iterative")
       ->default_str("ippe");
   cmd->add_flag("--no-dbscan", flags->no_dbscan, "Keep every frame (no DBSCAN over drone positions)");
-  cmd->add_flag("--no-correction", flags->no_correction,
-                "Plain mean of pair midpoints instead of the sin-weighted one");
+  cmd->add_flag("--no-correction", flags->no_correction, "Plain mean of pair midpoints, not the sin-weighted one");
   cmd->add_option("--dbscan-eps", flags->options.dbscan_eps, "DBSCAN radius, metres")->default_val(0.2);
   cmd->add_option("--dbscan-min-pts", flags->options.dbscan_min_pts, "DBSCAN minPts (counts the point itself)")
       ->default_val(3);
   cmd->add_option("--method", flags->method,
-                  "paper (the defaults) | best (patterns, disambiguation, Ceres pose refinement, reprojection "
-                  "position with covariance, the code's own pose, consensus, every reference code: "
-                  "docs/design/best-estimator.md); single "
-                  "flags below add to it")
+                  "paper (the defaults) | best (every switch below that measured better, self-calibration and the "
+                  "survey prior included: docs/design/best-estimator.md); single flags add to it")
       ->default_str("paper");
   cmd->add_option("--position", flags->position,
                   "pairwise (the paper's pair midpoints) | rays (O(n) least squares, covariance) | reprojection "
@@ -148,31 +135,16 @@ void RegisterEstimateCommand(CLI::App& app, CommandAction& action) {
   cmd->add_flag("--fuse-code-pose", flags->fuse_code_pose,
                 "Add each inventory code's own PnP distance (its side known) to --position reprojection");
   cmd->add_flag("--consensus", flags->consensus,
-                "Drop frames whose centre residual is an outlier at the --position reprojection solution, solve again");
-  cmd->add_flag("--calibrate", flags->calibrate,
-                "Estimate fx fy cx cy k1 k2 from the flight's own codes (planar targets with pattern points) "
-                "and use that camera; the calibration and its covariance go into estimate.json (on in --method best)");
-  cmd->add_flag("--no-calibrate", flags->no_calibrate, "Trust camera.yaml as given (turns --method best's --calibrate off)");
-  cmd->add_option("--calibration-views", flags->options.calibration.max_views,
-                  "--calibrate: at most this many code views, evenly spaced over the flight (0 = all)")
+                "Drop outlier frames at the --position reprojection solution, solve again");
+  cmd->add_option("--calibration", flags->calibration, "Self-calibration: off | plain | rolling | full (best: full)");
+  cmd->add_option("--calibration-views", flags->options.calibration.max_views, "Views the calibration uses (0 = all)")
       ->capture_default_str();
-  cmd->add_option("--readout", flags->options.calibration.readout_s,
-                  "--calibrate: the rolling shutter's readout, seconds from the first row to the last (the start of its "
-                  "estimate; 0 = global shutter)")
-      ->capture_default_str();
-  cmd->add_flag("--fixed-readout", flags->fixed_readout, "--calibrate: hold --readout instead of estimating it");
-  cmd->add_flag("--flat-sheets", flags->flat_sheets,
-                "--calibrate: take every code for flat instead of estimating each sheet's curl");
-  cmd->add_option("--reference-sd", flags->reference_sd,
-                  "POS_M,HEIGHT_M,YAW_DEG,TILT_DEG,PRINT_SCALE: the reference code's survey and print tolerances, "
-                  "added to each code's covariance (--method best: 0.005,0.002,1,0.3,0.01; 0,0,0,0,0 = none)");
-  cmd->add_flag("--all-references", flags->all_references,
-                "Solve each frame's pose from every decoded ground code at once, not only the largest");
+  cmd->add_option("--reference-sd", flags->reference_sd, "P_M,H_M,YAW_DEG,TILT_DEG,SCALE: reference code tolerances");
+  cmd->add_flag("--all-references", flags->all_references, "Solve each frame's pose from all its decoded ground codes");
   cmd->add_option(
       "--site-map", flags->site_map,
       "JSON of reference codes' full world poses by id (codes on walls or racks; docs/design/best-estimator.md)");
-  cmd->add_option("--inventory-side", flags->inventory_side_m,
-                  "Symbol side of the inventory codes, metres (for --fuse-code-pose)")
+  cmd->add_option("--inventory-side", flags->inventory_side_m, "Inventory codes' symbol side, m (--fuse-code-pose)")
       ->capture_default_str();
   cmd->add_option("--jobs", flags->jobs, "Worker threads, 0 = all cores (output does not depend on it)")
       ->default_val(0);

@@ -118,9 +118,7 @@ void RegisterEvalCommand(CLI::App& app, CommandAction& action) {
   ablation->add_option("--dbscan-eps", ablation_flags->options.dbscan_eps, "DBSCAN radius, metres")->default_val(0.2);
   ablation->add_option("--dbscan-min-pts", ablation_flags->options.dbscan_min_pts, "DBSCAN minPts")->default_val(3);
   ablation->add_option("--reference-sd", ablation_flags->reference_sd,
-                       "POS_M,HEIGHT_M,YAW_DEG,TILT_DEG,PRINT_SCALE: the reference code's survey and print "
-                       "tolerances, the best row's covariance prior (default the typical 0.005,0.002,1,0.3,0.01; "
-                       "0,0,0,0,0 for an exact world such as paper_yard)");
+                       "Best row's reference tolerances P_M,H_M,YAW_DEG,TILT_DEG,SCALE (0,0,0,0,0: exact world)");
   ablation->add_option("--jobs", ablation_flags->jobs, "Worker threads, 0 = all cores")->default_val(0);
   ablation->add_flag("--overwrite", ablation_flags->overwrite, "Replace an existing report folder");
   ablation->add_flag("--quiet", ablation_flags->quiet, "No progress line");

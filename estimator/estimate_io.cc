@@ -28,7 +28,7 @@ Json IntrinsicsJson(const CameraModel& camera) {
               {"cy", Finite(v[3], "cy")}, {"k1", Finite(v[4], "k1")}, {"k2", Finite(v[5], "k2")}};
 }
 
-// --calibrate: the camera the flight gave beside the one supplied; covariance row-major over
+// --calibration: the camera the flight gave beside the one supplied; covariance row-major over
 // (fx fy cx cy k1 k2), and its square-root diagonal as `sd`.
 Json CalibrationToJson(const SelfCalibration& c) {
   Json out = Json::object();
@@ -82,8 +82,10 @@ Json EstimateToJson(const DetectionsHeader& header, const EstimatorOptions& opti
   variant["calibrate"] = options.self_calibrate;
   if (options.reference_prior.enabled()) {
     const ReferencePrior& r = options.reference_prior;
-    variant["reference_sd"] = {{"position_m", r.position_sd_m}, {"height_m", r.height_sd_m},
-                               {"yaw_deg", r.yaw_sd_deg}, {"tilt_deg", r.tilt_sd_deg},
+    variant["reference_sd"] = {{"position_m", r.position_sd_m},
+                               {"height_m", r.height_sd_m},
+                               {"yaw_deg", r.yaw_sd_deg},
+                               {"tilt_deg", r.tilt_sd_deg},
                                {"print_scale", r.print_scale_sd}};
   }
 

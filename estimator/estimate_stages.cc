@@ -79,13 +79,14 @@ bool CameraMotion(const std::vector<FrameDetections>& detections, const std::vec
 
 }  // namespace
 
-std::vector<CalibrationView> CalibrationViews(const std::vector<FrameDetections>& detections,
-                                              const PosedFrames& posed, const EstimatorOptions& options) {
+std::vector<CalibrationView> CalibrationViews(const std::vector<FrameDetections>& detections, const PosedFrames& posed,
+                                              const EstimatorOptions& options) {
   const std::vector<ClassifiedCodes>& classified = posed.classified;
   // One sheet per payload, numbered in payload order (deterministic, whatever the frame order).
   std::map<std::string, int> sheet_of;
   for (size_t f = 0; f < detections.size(); ++f) {
-    for (const ClassifiedCodes::Ground& g : classified[f].ground) sheet_of.emplace(detections[f].codes[g.code].payload, 0);
+    for (const ClassifiedCodes::Ground& g : classified[f].ground)
+      sheet_of.emplace(detections[f].codes[g.code].payload, 0);
     for (const ClassifiedCodes::Inventory& i : classified[f].inventory) sheet_of.emplace(i.payload, 0);
   }
   int next_sheet = 0;
@@ -95,8 +96,10 @@ std::vector<CalibrationView> CalibrationViews(const std::vector<FrameDetections>
     Eigen::Vector3d angular = Eigen::Vector3d::Zero(), linear = Eigen::Vector3d::Zero();
     if (!CameraMotion(detections, posed.frames, f, &angular, &linear)) angular = linear = Eigen::Vector3d::Zero();
     std::vector<std::pair<int, double>> codes;  // (detection index, side in metres)
-    for (const ClassifiedCodes::Ground& g : classified[f].ground) codes.emplace_back(g.code, g.payload.side_mm / 1000.0);
-    for (const ClassifiedCodes::Inventory& i : classified[f].inventory) codes.emplace_back(i.code, options.inventory_side_m);
+    for (const ClassifiedCodes::Ground& g : classified[f].ground)
+      codes.emplace_back(g.code, g.payload.side_mm / 1000.0);
+    for (const ClassifiedCodes::Inventory& i : classified[f].inventory)
+      codes.emplace_back(i.code, options.inventory_side_m);
     std::sort(codes.begin(), codes.end());
     for (const auto& [code, side_m] : codes) {
       const CodeDetection& detection = detections[f].codes[code];
@@ -380,8 +383,8 @@ InventoryEstimate LocateCode(const std::string& payload, const CodeSightings& si
   return finish(status);
 }
 
-void AddCalibrationCovariance(const std::vector<FrameDetections>& detections, const SelfCalibration& calibration, const EstimatorOptions& options,
-                              std::vector<InventoryEstimate>& inventory) {
+void AddCalibrationCovariance(const std::vector<FrameDetections>& detections, const SelfCalibration& calibration,
+                              const EstimatorOptions& options, std::vector<InventoryEstimate>& inventory) {
   if (!calibration.ok()) return;
   const Eigen::LLT<Matrix6d> llt(calibration.covariance);
   if (llt.info() != Eigen::Success) return;

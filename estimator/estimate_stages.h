@@ -47,12 +47,12 @@ struct PosedFrames {
 PosedFrames PoseFrames(const std::vector<FrameDetections>& detections, const CameraModel& camera,
                        const EstimatorOptions& options);
 
-// Stage 1b (--calibrate): one CalibrationView per decoded code with pattern points in each
+// Stage 1b (--calibration): one CalibrationView per decoded code with pattern points in each
 // frame, ground and inventory codes alike (each code's side from its payload, or
 // options.inventory_side_m), in frame order, codes in detection order; each with the camera's
 // motion from its posed neighbour frames (central differences; zero without a posed neighbour).
-std::vector<CalibrationView> CalibrationViews(const std::vector<FrameDetections>& detections,
-                                              const PosedFrames& posed, const EstimatorOptions& options);
+std::vector<CalibrationView> CalibrationViews(const std::vector<FrameDetections>& detections, const PosedFrames& posed,
+                                              const EstimatorOptions& options);
 
 struct DisambiguationCounts {
   int frames_with_alternative = 0;  // posed frames for which IPPE gave a second pose
@@ -83,12 +83,12 @@ InventoryEstimate LocateCode(const std::string& payload, const CodeSightings& si
                              const EstimatorOptions& options, std::vector<FrameEstimate>& frames,
                              EstimateTimings& timings);
 
-// Stage 5 (--calibrate): the calibration's own uncertainty in each located code's covariance.
+// Stage 5 (--calibration): the calibration's own uncertainty in each located code's covariance.
 // With its covariance L L^T, each column of L (one sigma along it) perturbs the calibrated
 // camera; the frames are posed again and each code solved by the O(n) rays (the same geometry,
 // a fraction of the cost), and the shifts of its position J_k add sum_k J_k J_k^T (first order).
 // Only codes with status ok and a covariance change.
-void AddCalibrationCovariance(const std::vector<FrameDetections>& detections, const SelfCalibration& calibration, const EstimatorOptions& options,
-                              std::vector<InventoryEstimate>& inventory);
+void AddCalibrationCovariance(const std::vector<FrameDetections>& detections, const SelfCalibration& calibration,
+                              const EstimatorOptions& options, std::vector<InventoryEstimate>& inventory);
 
 }  // namespace yardstick

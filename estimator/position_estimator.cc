@@ -99,6 +99,15 @@ void ApplyMethodPreset(std::string_view method, EstimatorOptions& options) {
   throw InputError("--method: '" + std::string(method) + "' is not one of paper, best");
 }
 
+void ApplyCalibrationMode(std::string_view mode, EstimatorOptions& options) {
+  if (mode != "off" && mode != "plain" && mode != "rolling" && mode != "full") {
+    throw InputError("--calibration: '" + std::string(mode) + "' is not one of off, plain, rolling, full");
+  }
+  options.self_calibrate = mode != "off";
+  options.calibration.estimate_readout = mode == "rolling" || mode == "full";
+  options.calibration.estimate_sheet_bend = mode == "full";
+}
+
 std::string_view VariantName(const EstimatorOptions& options) {
   if (options.use_dbscan) return options.use_correction ? "proposed" : "without_correction";
   return options.use_correction ? "without_dbscan" : "base";
@@ -182,9 +191,8 @@ EstimateResult EstimatePositions(const DetectionsHeader& header, const std::vect
       ++count;
       centre = f.pose.T_world_marker.translation();
     }
-    const auto reference = std::max_element(used.begin(), used.end(), [](const auto& a, const auto& b) {
-      return a.second.first < b.second.first;
-    });
+    const auto reference = std::max_element(
+        used.begin(), used.end(), [](const auto& a, const auto& b) { return a.second.first < b.second.first; });
     for (InventoryEstimate& code : result.inventory) {
       if (reference == used.end() || code.status != InventoryStatus::kOk || !code.has_covariance) continue;
       code.covariance += ReferencePriorCovariance(options.reference_prior, code.position - reference->second.second);

@@ -59,7 +59,7 @@ struct EstimatorOptions {
   // poses for codes on walls or racks (estimator/site_map.h).
   ReferenceOptions references;
   double inventory_side_m = 0.2;  // --inventory-side: the symbol side of the inventory codes
-  // --calibrate: the intrinsics (fx fy cx cy k1 k2) estimated from the flight's own codes
+  // --calibration: the intrinsics (fx fy cx cy k1 k2) estimated from the flight's own codes
   // (self_calibration.h) before the poses; every later stage uses the calibrated camera. Needs
   // pattern points (any --keypoints: the calibration reads them from the detections).
   bool self_calibrate = false;
@@ -78,6 +78,11 @@ struct EstimatorOptions {
 // `estimate --method`: "paper" (the defaults above) or "best" (every switch that measured
 // better: docs/design/best-estimator.md). Sets the fields a preset owns and leaves the others.
 void ApplyMethodPreset(std::string_view method, EstimatorOptions& options);  // throws InputError naming --method
+
+// `estimate --calibration`: "off"; "plain" (flat codes, a global shutter); "rolling" (+ the
+// rolling shutter's readout estimated); "full" (+ each sheet's curl: --method best's). Sets
+// self_calibrate and the calibration's model; throws InputError naming --calibration.
+void ApplyCalibrationMode(std::string_view mode, EstimatorOptions& options);
 
 // "base", "proposed", "without_dbscan", "without_correction" (docs/design/contract.md §5).
 std::string_view VariantName(const EstimatorOptions& options);
@@ -127,8 +132,8 @@ struct EstimateTimings {
   double dbscan_ms = 0.0;
   double triangulation_ms = 0.0;  // the position step, whichever method
   double disambiguation_ms = 0.0;
-  double refinement_ms = 0.0;  // Ceres pose refinement / pose covariances
-  double calibration_ms = 0.0;  // --calibrate: the calibration, posing again, its covariance in the positions
+  double refinement_ms = 0.0;   // Ceres pose refinement / pose covariances
+  double calibration_ms = 0.0;  // --calibration: the calibration, posing again, its covariance in the positions
   double total_ms = 0.0;
 };
 
@@ -142,10 +147,10 @@ struct EstimateResult {
   int frames_with_alternative = 0;  // IPPE gave a second pose (with disambiguation)
   int alternatives_chosen = 0;      // ... and the disambiguation took it over IPPE's best
   double pose_sigma_px = 0.0;       // pooled raw-pixel noise of the ground-code fits (covariances)
-  // --calibrate: what the flight gave (calibration.camera is the camera every stage used when ok).
+  // --calibration: what the flight gave (calibration.camera is the camera every stage used when ok).
   bool calibration_attempted = false;
   SelfCalibration calibration;
-  EstimateTimings timings;          // not deterministic; written apart
+  EstimateTimings timings;  // not deterministic; written apart
 };
 
 // The back half. Throws InputError only for bad options or a bad camera; hard data (frames

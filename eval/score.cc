@@ -109,10 +109,10 @@ ScoreReport ScoreEstimate(const std::vector<TruthMarker>& truth, const std::vect
         errors.push_back(*score.error_m);
         if (reference && marker.side_m > 0.0) {
           const Eigen::Vector3d p = marker.T_world_marker.translation();
-          score.reference_floor_m =
-              (ReferenceFloorPosition(reference->T_world_marker, reference->side_m, surveyed->first, surveyed->second, p) -
-               p)
-                  .norm();
+          score.reference_floor_m = (ReferenceFloorPosition(reference->T_world_marker, reference->side_m,
+                                                            surveyed->first, surveyed->second, p) -
+                                     p)
+                                        .norm();
           floors.push_back(*score.reference_floor_m);
         }
         if (marker.surveyed_position)

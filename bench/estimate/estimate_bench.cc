@@ -76,9 +76,9 @@ int main(int argc, char** argv) {
       const InventoryEstimate& e = best.inventory.at(0);
       std::printf("%8d %10lld %10.2f %10.2f %10.2f %10.2f %12.2f %10.2f %12.3g   (%s, %d frames used)\n", n,
                   static_cast<long long>(e.pairs_used), best.timings.pose_ms + best.timings.disambiguation_ms,
-                  best.timings.calibration_ms, best.timings.refinement_ms, best.timings.dbscan_ms, best.timings.triangulation_ms, best_total,
-                  (e.position - scene.inventory[0].position).norm(), std::string(ToString(e.status)).c_str(),
-                  e.frames_used);
+                  best.timings.calibration_ms, best.timings.refinement_ms, best.timings.dbscan_ms,
+                  best.timings.triangulation_ms, best_total, (e.position - scene.inventory[0].position).norm(),
+                  std::string(ToString(e.status)).c_str(), e.frames_used);
     }
   }
 

@@ -1,8 +1,8 @@
 #include "estimator/calibration/self_calibration.h"
 
 #include <algorithm>
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <limits>
 #include <memory>
 #include <string>
@@ -378,7 +378,7 @@ SelfCalibration SelfCalibrate(const std::vector<CalibrationView>& views, const C
   Problem best;
   for (size_t s = 0; s < starts.size(); ++s) {
     Problem trial = p;
-    trial.intrinsics = {starts[s].fx, starts[s].fy, starts[s].cx, starts[s].cy, starts[s].distortion[0],
+    trial.intrinsics = {starts[s].fx,           starts[s].fy, starts[s].cx, starts[s].cy, starts[s].distortion[0],
                         starts[s].distortion[1]};
     InitialPoses(trial, starts[s]);
     const SolveResult fit = Solve(trial, supplied, options, /*intrinsics_fixed=*/true, false);
@@ -485,7 +485,8 @@ SelfCalibration SelfCalibrate(const std::vector<CalibrationView>& views, const C
   const int parameters = static_cast<int>(estimated.size());
   Eigen::MatrixXd H(parameters, parameters);
   for (int a = 0; a < parameters; ++a) {
-    for (int b = 0; b < parameters; ++b) H(a, b) = 0.5 * (H_global(estimated[a], estimated[b]) + H_global(estimated[b], estimated[a]));
+    for (int b = 0; b < parameters; ++b)
+      H(a, b) = 0.5 * (H_global(estimated[a], estimated[b]) + H_global(estimated[b], estimated[a]));
   }
   const int dof = 2 * out.points_used - parameters - 6 * static_cast<int>(p.views.size());
   const Eigen::LDLT<Eigen::MatrixXd> ldlt(H);

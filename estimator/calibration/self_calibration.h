@@ -40,10 +40,10 @@ struct SelfCalibrationOptions {
   // Keyframes: at most this many views, evenly spaced over the usable ones in frame order (an
   // orbit's views spread over all its azimuths); 0 = every view.
   int max_views = 500;
-  int min_views = 8;              // fewer usable views: status kTooFewViews
-  int min_points_per_view = 12;   // a data-zone-only view (4 points) is not usable
-  double huber_px = 1.0;          // Huber loss scale, raw pixels
-  double outlier_sigmas = 5.0;    // after the first solve, residuals beyond this many robust sigmas drop
+  int min_views = 8;             // fewer usable views: status kTooFewViews
+  int min_points_per_view = 12;  // a data-zone-only view (4 points) is not usable
+  double huber_px = 1.0;         // Huber loss scale, raw pixels
+  double outlier_sigmas = 5.0;   // after the first solve, residuals beyond this many robust sigmas drop
   int max_iterations = 100;
   // Multiplies sigma^2 (J^T J)^-1: a frame's pattern points share their grid-line fits, so
   // their errors are not independent (as for the pose covariance, docs/design/best-estimator.md).
@@ -63,9 +63,9 @@ struct SelfCalibrationOptions {
 
 enum class SelfCalibrationStatus {
   kOk,
-  kTooFewViews,      // fewer than min_views views with min_points_per_view points
-  kSolverFailed,     // Ceres failed or returned a non-finite camera
-  kIllConditioned,   // the views do not determine the intrinsics (singular information)
+  kTooFewViews,     // fewer than min_views views with min_points_per_view points
+  kSolverFailed,    // Ceres failed or returned a non-finite camera
+  kIllConditioned,  // the views do not determine the intrinsics (singular information)
 };
 std::string_view ToString(SelfCalibrationStatus status);
 
@@ -82,7 +82,7 @@ struct SelfCalibration {
   bool started_from_zhang = false;         // Zhang's closed form gave the lower cost start
   int views_usable = 0;
   int views_used = 0;
-  int points_used = 0;    // after the outlier pass
+  int points_used = 0;  // after the outlier pass
   int points_dropped = 0;
   double rms_supplied_px = 0.0;  // reprojection RMS with the supplied camera (poses refined)
   double rms_px = 0.0;           // ... with the calibrated camera

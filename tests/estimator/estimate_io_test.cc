@@ -78,8 +78,8 @@ TEST(EstimateIoTest, DocumentLayout) {
   EXPECT_EQ(doc["variant"]["pnp_used"], "ippe");
   EXPECT_EQ(doc["variant"]["keypoints"], "datazone");
   EXPECT_EQ(doc["summary"]["payloads_outside_schema"], 80);
-  EXPECT_EQ(doc.back().size(), 8u);  // timings is the last key: 7 back-half entries + 1 extra
-  EXPECT_FALSE(doc.contains("calibration"));  // only with --calibrate
+  EXPECT_EQ(doc.back().size(), 8u);           // timings is the last key: 7 back-half entries + 1 extra
+  EXPECT_FALSE(doc.contains("calibration"));  // only with --calibration
   EXPECT_EQ(doc["variant"]["calibrate"], false);
   EXPECT_EQ(doc["timings"]["front_half_ms"], 12.5);
   ASSERT_EQ(doc["frames"].size(), 80u);

@@ -342,7 +342,7 @@ TEST(PositionEstimatorTest, OwnCodePoseOptionsAreChecked) {
 namespace yardstick {
 namespace {
 
-// --calibrate end to end: a flight past the ground code and upright codes at many azimuths,
+// --calibration full end to end: a flight past the ground code and upright codes at many azimuths,
 // every code with pattern points, the camera supplied 3% off. The calibration comes back in the
 // result, and every later stage uses it: the positions beat those of the supplied camera.
 TEST(PositionEstimatorTest, SelfCalibrationIsUsedDownstream) {
@@ -350,7 +350,8 @@ TEST(PositionEstimatorTest, SelfCalibrationIsUsedDownstream) {
   scene.T_world_camera = testing::OrbitPoses(240, 0.8, 1.3, 0.0, 360.0, 1.6);
   for (int k = 0; k < 8; ++k) {
     const double a = 2.0 * M_PI * k / 8.0 + 0.3;
-    scene.inventory.push_back({"YS1:I:C" + std::to_string(k), Eigen::Vector3d(2.2 * std::cos(a), 2.2 * std::sin(a), 0.6 + 0.1 * k)});
+    scene.inventory.push_back(
+        {"YS1:I:C" + std::to_string(k), Eigen::Vector3d(2.2 * std::cos(a), 2.2 * std::sin(a), 0.6 + 0.1 * k)});
   }
   scene.camera.distortion = {-0.05, 0.01, 0, 0, 0};
   std::vector<FrameDetections> frames = testing::SyntheticDetections(scene);
@@ -417,6 +418,33 @@ TEST(PositionEstimatorTest, SelfCalibrationIsUsedDownstream) {
   EXPECT_DOUBLE_EQ(doc["calibration"]["calibrated"]["fx"].get<double>(), calibrated.calibration.camera.fx);
   EXPECT_DOUBLE_EQ(doc["calibration"]["supplied"]["fx"].get<double>(), header.camera.fx);
   EXPECT_TRUE(doc["calibration"].contains("readout_s"));
+}
+
+}  // namespace
+}  // namespace yardstick
+
+namespace yardstick {
+namespace {
+
+TEST(PositionEstimatorTest, CalibrationModes) {
+  EstimatorOptions options;
+  ApplyMethodPreset("best", options);
+  EXPECT_TRUE(options.self_calibrate && options.calibration.estimate_readout &&
+              options.calibration.estimate_sheet_bend);
+  ApplyCalibrationMode("plain", options);
+  EXPECT_TRUE(options.self_calibrate);
+  EXPECT_FALSE(options.calibration.estimate_readout || options.calibration.estimate_sheet_bend);
+  ApplyCalibrationMode("rolling", options);
+  EXPECT_TRUE(options.calibration.estimate_readout);
+  EXPECT_FALSE(options.calibration.estimate_sheet_bend);
+  ApplyCalibrationMode("off", options);
+  EXPECT_FALSE(options.self_calibrate);
+  try {
+    ApplyCalibrationMode("fast", options);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--calibration"), std::string::npos);
+  }
 }
 
 }  // namespace

@@ -29,10 +29,10 @@ TEST(ReferencePriorTest, MatchesTheExactEffectOfDrawnSurveyErrors) {
   for (int i = 0; i < n; ++i) {
     const double a = azimuth(rng);
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear() = (Eigen::AngleAxisd(prior.yaw_sd_deg * kRad * gauss(rng), Eigen::Vector3d::UnitZ()) *
-                  Eigen::AngleAxisd(prior.tilt_sd_deg * kRad * gauss(rng),
-                                    Eigen::Vector3d(std::cos(a), std::sin(a), 0.0)))
-                     .toRotationMatrix();
+    T.linear() =
+        (Eigen::AngleAxisd(prior.yaw_sd_deg * kRad * gauss(rng), Eigen::Vector3d::UnitZ()) *
+         Eigen::AngleAxisd(prior.tilt_sd_deg * kRad * gauss(rng), Eigen::Vector3d(std::cos(a), std::sin(a), 0.0)))
+            .toRotationMatrix();
     T.translation() << prior.position_sd_m * gauss(rng), prior.position_sd_m * gauss(rng),
         prior.height_sd_m * gauss(rng);
     const double s = prior.print_scale_sd * gauss(rng);

@@ -40,9 +40,9 @@ struct Flight {
   double noise_px = 0.15;
   uint64_t seed = 7;
   int frames = 300;
-  bool jitter = true;        // a hand-flown orbit: height and heading noise per frame
-  double bend_deg = 0.0;     // every upright code's sheet curled so (core/bent_sheet.h)
-  double readout_s = 0.0;    // rolling shutter: each point seen at its row's time
+  bool jitter = true;      // a hand-flown orbit: height and heading noise per frame
+  double bend_deg = 0.0;   // every upright code's sheet curled so (core/bent_sheet.h)
+  double readout_s = 0.0;  // rolling shutter: each point seen at its row's time
 };
 
 // paper_field's flight (a full orbit at 0.8 m, 1.3 m up, 30 fps) past its ground code and,

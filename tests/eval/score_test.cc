@@ -98,7 +98,8 @@ TEST(ScoreTest, ReferenceFloorOfASurveyedCodeOffItsPayload) {
   EXPECT_NE(ScoreTable(report).find("reference floor"), std::string::npos);
   EXPECT_TRUE(ScoreReportJson(report).contains("reference_floor_m"));
   // A reference exactly where its payload says has no floor.
-  const ScoreReport exact = ScoreEstimate({testing::Marker("G0", true, "YS1:G:0:+0:+0:+0:0:200", {0, 0, 0}), code}, {e});
+  const ScoreReport exact =
+      ScoreEstimate({testing::Marker("G0", true, "YS1:G:0:+0:+0:+0:0:200", {0, 0, 0}), code}, {e});
   EXPECT_FALSE(exact.codes[0].reference_floor_m.has_value());
   EXPECT_FALSE(exact.reference_floor.has_value());
 }
