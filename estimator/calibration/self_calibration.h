@@ -1,11 +1,11 @@
 #pragma once
 
-// Self-calibration from the flight (docs/design/best-estimator.md): the reference code is a
-// known planar target seen in hundreds of frames with dozens of pattern points each, i.e. a
-// calibration board. Its views give the intrinsics fx, fy, cx, cy, k1, k2 jointly with one pose
-// per view (bundle adjustment in Ceres, Huber loss), started from the better of the supplied
-// camera and Zhang's closed form, with the intrinsics' 6x6 covariance. Pure: no images, no
-// files. Ceres lives in the .cc only.
+// Self-calibration from the flight (docs/design/best-estimator.md): every QR code is a planar
+// target of known geometry seen in many frames with dozens of pattern points each, i.e. a
+// calibration board. Their views give the intrinsics fx, fy, cx, cy, k1, k2 jointly with one
+// pose per view (bundle adjustment in Ceres, Huber loss), the rolling shutter's readout and each
+// sheet's curl, started from the better of the supplied camera and Zhang's closed form, with the
+// intrinsics' 6x6 covariance. Pure: no images, no files. Ceres lives in the .cc only.
 
 #include <string_view>
 #include <vector>
