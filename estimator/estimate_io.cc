@@ -36,7 +36,7 @@ Json CalibrationToJson(const SelfCalibration& c) {
   out["supplied"] = IntrinsicsJson(c.supplied);
   out["views_usable"] = c.views_usable;
   out["views_used"] = c.views_used;
-  if (!c.ok()) return out;
+  if (!c.ok() && c.status != SelfCalibrationStatus::kTooUncertain) return out;
   out["calibrated"] = IntrinsicsJson(c.camera);
   const char* names[6] = {"fx", "fy", "cx", "cy", "k1", "k2"};
   Json sd = Json::object(), covariance = Json::array();

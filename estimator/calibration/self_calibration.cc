@@ -34,6 +34,7 @@ void SelfCalibrationOptions::Check() const {
   positive("huber_px", huber_px);
   positive("outlier_sigmas", outlier_sigmas);
   positive("covariance_scale", covariance_scale);
+  positive("max_focal_sd_rel", max_focal_sd_rel);
   if (!(readout_s >= 0.0) || !std::isfinite(readout_s) || readout_s > 1.0) {
     throw OptionError("readout_s", "= " + std::to_string(readout_s) + ": must be a time in seconds, 0 to 1");
   }
@@ -50,6 +51,8 @@ std::string_view ToString(SelfCalibrationStatus status) {
       return "solver_failed";
     case SelfCalibrationStatus::kIllConditioned:
       return "ill_conditioned";
+    case SelfCalibrationStatus::kTooUncertain:
+      return "too_uncertain";
   }
   return "?";
 }
@@ -511,6 +514,11 @@ SelfCalibration SelfCalibrate(const std::vector<CalibrationView>& views, const C
   } catch (const InputError&) {
     out.camera = supplied;
     out.status = SelfCalibrationStatus::kSolverFailed;
+    return out;
+  }
+  if (std::sqrt(out.covariance(0, 0)) > options.max_focal_sd_rel * out.camera.fx) {
+    // Reported (calibrated camera, covariance) but not used: the supplied camera stays.
+    out.status = SelfCalibrationStatus::kTooUncertain;
     return out;
   }
   out.status = SelfCalibrationStatus::kOk;

@@ -58,6 +58,10 @@ struct SelfCalibrationOptions {
   // The estimator adds the calibration's uncertainty to each located code's covariance
   // (estimate_stages.h, AddCalibrationCovariance): six more pose-and-ray passes.
   bool propagate = true;
+  // A calibration whose focal length is less certain than this (relative sd) is not used: a
+  // hurried board calibration is good to 0.5-3 % (docs/field-model.md §1), and a short flight
+  // that cannot beat it would only add its own error (status kTooUncertain).
+  double max_focal_sd_rel = 0.005;
   void Check() const;  // throws OptionError naming the field
 };
 
@@ -66,6 +70,7 @@ enum class SelfCalibrationStatus {
   kTooFewViews,     // fewer than min_views views with min_points_per_view points
   kSolverFailed,    // Ceres failed or returned a non-finite camera
   kIllConditioned,  // the views do not determine the intrinsics (singular information)
+  kTooUncertain,    // solved, but fx's sd exceeds max_focal_sd_rel: the supplied camera is kept
 };
 std::string_view ToString(SelfCalibrationStatus status);
 
@@ -77,7 +82,7 @@ Vector6d IntrinsicsVector(const CameraModel& camera);
 struct SelfCalibration {
   SelfCalibrationStatus status = SelfCalibrationStatus::kTooFewViews;
   CameraModel supplied;
-  CameraModel camera;                      // calibrated; the supplied one unless kOk
+  CameraModel camera;                      // calibrated (kOk, kTooUncertain); else the supplied one
   Matrix6d covariance = Matrix6d::Zero();  // of IntrinsicsVector(camera), when kOk
   bool started_from_zhang = false;         // Zhang's closed form gave the lower cost start
   int views_usable = 0;

@@ -155,6 +155,7 @@ TEST(SelfCalibrationTest, PrincipalPointCovarianceMatchesMonteCarloScatter) {
   int n = 0, inside = 0;
   SelfCalibrationOptions options;
   options.max_views = 250;
+  options.max_focal_sd_rel = 1.0;  // the covariance is under test, not the verdict
   for (uint64_t seed = 20; seed < 30; ++seed) {
     const SelfCalibration c = SelfCalibrate(OrbitViews(false, 0.3, seed, 300), SuppliedCamera(), options);
     ASSERT_TRUE(c.ok());
@@ -178,8 +179,9 @@ TEST(SelfCalibrationTest, FloorCodeAloneIsNearlyDegenerateAndTheCovarianceSaysSo
   const SelfCalibration floor_only = SelfCalibrate(OrbitViews(true, 0.15, 7), SuppliedCamera(), {});
   const SelfCalibration all = SelfCalibrate(OrbitViews(false, 0.15, 7), SuppliedCamera(), {});
   ASSERT_TRUE(all.ok());
-  if (floor_only.ok()) {
+  if (floor_only.ok() || floor_only.status == SelfCalibrationStatus::kTooUncertain) {
     EXPECT_GT(std::sqrt(floor_only.covariance(0, 0)), 3.0 * std::sqrt(all.covariance(0, 0)));
+    EXPECT_FALSE(floor_only.ok());  // and too uncertain to be used
   } else {
     EXPECT_EQ(floor_only.status, SelfCalibrationStatus::kIllConditioned);
   }
@@ -299,6 +301,21 @@ TEST(SelfCalibrationTest, RollingShutterReadoutIsEstimatedFromTheFlightsMotion) 
   // The principal point is where an unmodelled shutter shows most (the rows shear sideways).
   EXPECT_LT(error_rs.segment<2>(2).norm(), 0.5 * error_held.segment<2>(2).norm());
   EXPECT_GT(held.rms_px, rs.rms_px);
+}
+
+// A short flight (60 frames, a fifth of the orbit) cannot calibrate fx to 0.5 %: the result is
+// reported but the supplied camera is kept; allowed any uncertainty it is used.
+TEST(SelfCalibrationTest, AShortFlightsUncertainCalibrationKeepsTheSuppliedCamera) {
+  const std::vector<CalibrationView> views = OrbitViews(false, 0.15, 7, 60);
+  const SelfCalibration c = SelfCalibrate(views, SuppliedCamera(), {});
+  EXPECT_EQ(c.status, SelfCalibrationStatus::kTooUncertain);
+  EXPECT_FALSE(c.ok());
+  EXPECT_GT(std::sqrt(c.covariance(0, 0)), 0.005 * c.camera.fx);
+  SelfCalibrationOptions lenient;
+  lenient.max_focal_sd_rel = 1.0;
+  const SelfCalibration used = SelfCalibrate(views, SuppliedCamera(), lenient);
+  EXPECT_TRUE(used.ok());
+  EXPECT_EQ(used.camera.fx, c.camera.fx);  // the same solve, only the verdict differs
 }
 
 TEST(SelfCalibrationTest, CheckNamesTheBadField) {
