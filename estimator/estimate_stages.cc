@@ -414,14 +414,7 @@ void AddCalibrationCovariance(const std::vector<FrameDetections>& detections, co
   const std::map<std::string, Eigen::Vector3d> nominal = solve(calibration.camera);
   std::map<std::string, Eigen::Matrix3d> added;
   for (int k = 0; k < 6; ++k) {
-    CameraModel camera = calibration.camera;
-    const Vector6d shifted = IntrinsicsVector(camera) + L.col(k);
-    camera.fx = shifted[0];
-    camera.fy = shifted[1];
-    camera.cx = shifted[2];
-    camera.cy = shifted[3];
-    camera.distortion[0] = shifted[4];
-    camera.distortion[1] = shifted[5];
+    const CameraModel camera = WithIntrinsics(calibration.camera, IntrinsicsVector(calibration.camera) + L.col(k));
     for (const auto& [payload, p] : solve(camera)) {
       const auto base = nominal.find(payload);
       if (base == nominal.end()) continue;

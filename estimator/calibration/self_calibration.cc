@@ -63,9 +63,7 @@ Vector6d IntrinsicsVector(const CameraModel& camera) {
   return v;
 }
 
-namespace {
-
-CameraModel WithIntrinsics(const CameraModel& base, const double* intrinsics) {
+CameraModel WithIntrinsics(const CameraModel& base, const Vector6d& intrinsics) {
   CameraModel camera = base;
   camera.fx = intrinsics[0];
   camera.fy = intrinsics[1];
@@ -75,6 +73,8 @@ CameraModel WithIntrinsics(const CameraModel& base, const double* intrinsics) {
   camera.distortion[1] = intrinsics[5];
   return camera;
 }
+
+namespace {
 
 // Raw pixel of a marker point under (fx fy cx cy k1 k2) and a pose, minus the detection. The
 // polynomial is core/distortion.h's, with k1 and k2 free and p1 p2 k3 fixed.
@@ -508,7 +508,7 @@ SelfCalibration SelfCalibrate(const std::vector<CalibrationView>& views, const C
   out.readout_estimated = estimate_readout;
   out.readout_sd_s = estimate_readout ? std::sqrt(covariance(6, 6)) : 0.0;
   out.sheet_curvature_per_m = p.bends;
-  out.camera = WithIntrinsics(supplied, p.intrinsics.data());
+  out.camera = WithIntrinsics(supplied, Eigen::Map<const Vector6d>(p.intrinsics.data()));
   try {
     out.camera.Check();
   } catch (const InputError&) {

@@ -78,6 +78,8 @@ std::string_view ToString(SelfCalibrationStatus status);
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
 Vector6d IntrinsicsVector(const CameraModel& camera);
+// `base` with the six of IntrinsicsVector replaced (p1 p2 k3 and the size kept).
+CameraModel WithIntrinsics(const CameraModel& base, const Vector6d& intrinsics);
 
 struct SelfCalibration {
   SelfCalibrationStatus status = SelfCalibrationStatus::kTooFewViews;
