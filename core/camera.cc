@@ -122,7 +122,20 @@ CameraModel ReadCameraYaml(const std::filesystem::path& path) {
     if (dist.isSeq()) {
       dist >> coefficients;  // a plain list
     } else {
-      dist >> d;  // an opencv-matrix, as WriteCameraYaml writes
+      // An opencv-matrix, as WriteCameraYaml writes; its declared shape checked first, as the
+      // camera matrix's (`rows: x` asked for 80 GB, fuzz finding F6).
+      const bool shaped = dist.isMap() && dist["rows"].isInt() && dist["cols"].isInt();
+      const int rows = shaped ? static_cast<int>(dist["rows"]) : -1,
+                cols = shaped ? static_cast<int>(dist["cols"]) : -1;
+      if (rows < 0 || cols < 0 || rows > 5 || cols > 5 || (rows * cols != 0 && rows * cols != 4 && rows * cols != 5)) {
+        throw InputError("camera file '" + path.string() +
+                         "': distortion_coefficients must be a list or an opencv-matrix of 4 or 5 values (rows: 1, "
+                         "cols: 5), got rows " +
+                         (dist["rows"].isInt() ? std::to_string(static_cast<int>(dist["rows"])) : "not an integer") +
+                         ", cols " +
+                         (dist["cols"].isInt() ? std::to_string(static_cast<int>(dist["cols"])) : "not an integer"));
+      }
+      dist >> d;
       if (!d.empty()) {
         d.convertTo(d, CV_64F);
         coefficients.assign(d.begin<double>(), d.end<double>());

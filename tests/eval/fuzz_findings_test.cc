@@ -59,5 +59,14 @@ TEST(FuzzFindingsTest, CameraMatrixWithNonNumericColsIsRefusedBeforeAllocating) 
             std::string::npos);
 }
 
+TEST(FuzzFindingsTest, DistortionMatrixWithNonNumericRowsIsRefusedBeforeAllocating) {  // F6
+  const std::string message =
+      InputErrorOf([] { ReadCameraYaml(kFindings / "F6-camera_distortion_non_numeric_rows.yaml"); });
+  EXPECT_NE(message.find("distortion_coefficients must be a list or an opencv-matrix of 4 or 5 values"),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find("got rows not an integer, cols 5"), std::string::npos) << message;
+}
+
 }  // namespace
 }  // namespace yardstick
