@@ -22,9 +22,7 @@ struct ScoreFlags {
 
 int RunScore(const ScoreFlags& flags) {
   CheckOutputFilesApart({{"--out", flags.out}}, {{"--run", flags.run}, {"--estimate", flags.estimate}});
-  const std::vector<TruthMarker> truth = ReadRunTruth(flags.run);
-  const std::vector<EstimatedPosition> estimate = ReadEstimatedPositions(flags.estimate);
-  const ScoreReport report = ScoreEstimate(truth, estimate);
+  const ScoreReport report = ScoreRunEstimate(flags.run, ReadEstimatedPositions(flags.estimate));
   std::fputs(ScoreTable(report).c_str(), stdout);
   if (!flags.out.empty()) WriteJsonAtomic(flags.out, ScoreReportJson(report));
   return kExitOk;

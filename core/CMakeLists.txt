@@ -25,6 +25,7 @@ add_library(yardstick_core
   run_folder.cc
   statistics.cc
   subprocess.cc
+  world.cc
   yaml_reader.cc
 )
 add_library(yardstick::core ALIAS yardstick_core)

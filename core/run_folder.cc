@@ -289,6 +289,14 @@ double RunFolder::ReadFrameRate() const {
   return 30.0;
 }
 
+std::optional<World> RunFolder::ReadWorld() const {
+  std::error_code ec;
+  if (!fs::is_regular_file(paths_.manifest_json(), ec)) return std::nullopt;
+  const Json manifest = ReadJsonFile(paths_.manifest_json());
+  if (!manifest.is_object() || !manifest.contains("world")) return std::nullopt;
+  return WorldFromJson(manifest["world"], QuotedPath(paths_.manifest_json()) + ": world.");
+}
+
 fs::path RunFolder::FrameImage(int index) const {
   const fs::path png = paths_.frame_image(index, FrameFormat::kPng);
   std::error_code ec;

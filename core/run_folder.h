@@ -17,6 +17,7 @@
 #include "core/camera.h"
 #include "core/json_io.h"
 #include "core/pose.h"
+#include "core/world.h"
 
 namespace yardstick {
 
@@ -128,6 +129,9 @@ class RunFolder {
   // manifest.json's "fps" when it holds one, else 30. (`render` writes none, so readers of the
   // frames have always timed them at 30 fps; the true rate is in scene.yaml and groundtruth.txt.)
   double ReadFrameRate() const;
+  // manifest.json's "world" (core/world.h); unset without a manifest or a world in it (real
+  // video, older runs). A malformed world throws.
+  std::optional<World> ReadWorld() const;
   // The image of frame `index`: frames/NNNNNN.png when it exists, else frames/NNNNNN.jpg.
   std::filesystem::path FrameImage(int index) const;
 

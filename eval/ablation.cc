@@ -179,6 +179,7 @@ AblationReport RunAblationReport(const std::vector<AblationRun>& runs, const Abl
     results.frames = run.frames.size();
     results.segmenter = run.header.segmenter;
     results.truth_trajectory = run.truth_trajectory;
+    results.world = run.world;
     report.runs.push_back(std::move(results));
   }
   for (const PnpMethod pnp : options.pnp) RunSolverCells(runs, options, pnp, report);
@@ -198,6 +199,7 @@ std::vector<AblationRun> DetectAblationRuns(const std::vector<std::filesystem::p
     run.run_dir = run_dir;
     run.truth = ReadRunTruth(run_dir);
     run.truth_trajectory = RunFolder(run_dir).ReadTruthTrajectoryIfAny();
+    run.world = RunFolder(run_dir).ReadWorld();
     sources.push_back(OpenRunFolderFrames(run_dir));
     runs.push_back(std::move(run));
   }

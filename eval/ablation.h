@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -9,6 +10,7 @@
 
 #include "core/json_io.h"
 #include "core/pose.h"
+#include "core/world.h"
 #include "estimator/detection.h"
 #include "estimator/pose/pnp.h"
 #include "estimator/position/reference_prior.h"
@@ -47,6 +49,7 @@ struct AblationRun {
   std::vector<FrameDetections> frames;
   std::vector<TruthMarker> truth;
   std::vector<TumPose> truth_trajectory;  // groundtruth.txt, one pose per frame; empty when the run has none
+  std::optional<World> world;             // manifest.json's: the scene and field sources it was rendered in
 };
 
 // `eval ablation`'s input: every run folder read and checked first (markers, trajectory, frames),
@@ -128,6 +131,7 @@ struct AblationRunResults {
   size_t frames = 0;
   std::string segmenter;
   std::vector<TumPose> truth_trajectory;
+  std::optional<World> world;
   std::vector<ProposedSolverRun> proposed;  // one per options.pnp entry, in that order
 };
 

@@ -17,6 +17,12 @@ const AblationCell* Find(const std::vector<AblationCell>& cells, const char* var
   return nullptr;
 }
 
+std::vector<std::optional<World>> RunWorlds(const AblationReport& report) {
+  std::vector<std::optional<World>> worlds;
+  for (const AblationRunResults& run : report.runs) worlds.push_back(run.world);
+  return worlds;
+}
+
 std::string Fixed(double v, int digits = 4) {
   char text[64];
   std::snprintf(text, sizeof(text), "%.*f", digits, v);
@@ -117,6 +123,9 @@ std::string AblationMarkdown(const AblationReport& report) {
   md << "# Ablation (the paper's Table 2 layout)\n\n";
   md << "Error of the estimated inventory positions in metres, pooled over every inventory code of "
      << report.runs.size() << " run(s), one sample per code located. Paper: Yoon et al. 2023, Table 2.\n\n";
+  md << "World (scene and the field sources on, docs/field-model.md):\n\n";
+  for (const std::string& line : DescribeWorlds(RunWorlds(report))) md << "- " << line << "\n";
+  md << "\n";
   for (const PnpMethod pnp : SolversOf(cells)) {
     md << "## PnP: " << ToString(pnp) << "\n\n";
     md << "| Variant | Quad mean | Quad SD | Data zone mean | Data zone SD | located (quad / data zone) | Paper quad "
@@ -249,11 +258,15 @@ Json AblationJson(const AblationReport& report) {
   }
   Json run_list = Json::array();
   for (const AblationRunResults& run : report.runs) {
-    run_list.push_back({{"run", run.run_dir.string()}, {"frames", run.frames}, {"segmenter", run.segmenter}});
+    run_list.push_back({{"run", run.run_dir.string()},
+                        {"frames", run.frames},
+                        {"segmenter", run.segmenter},
+                        {"world", run.world ? WorldToJson(*run.world) : Json()}});
   }
   Json out = {{"format", "yardstick-ablation"},
               {"version", 1},
               {"runs", run_list},
+              {"world", DescribeWorlds(RunWorlds(report))},
               {"cells", rows},
               {"findings", report.findings}};
   if (!report.beyond.empty()) {

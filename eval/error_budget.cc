@@ -50,10 +50,12 @@ Json ErrorBudgetJson(const Json& sweep_summary) {
   std::map<Setting, std::map<std::string, std::optional<Figure>>> cases;
   std::vector<Setting> order;
   std::vector<std::string> sources;
+  Json world = Json::array();  // the all_on case's: the world the budget takes apart
   for (const Json& cell : sweep_summary.at("cells")) {
     const Json& params = cell.at("params");
     if (!params.contains("case") || !params.at("case").is_string()) continue;
     const std::string name = params.at("case").get<std::string>();
+    if (name == "all_on" && world.empty() && cell.contains("world")) world = cell.at("world");
     Json others = params;
     others.erase("case");
     const Setting setting(cell.value("method", std::string("paper")), cell.at("keypoints").get<std::string>(),
@@ -90,7 +92,11 @@ Json ErrorBudgetJson(const Json& sweep_summary) {
     entry["sources"] = std::move(rows);
     settings.push_back(std::move(entry));
   }
-  return {{"format", "yardstick-error-budget"}, {"version", 1}, {"sources", sources}, {"settings", settings}};
+  return {{"format", "yardstick-error-budget"},
+          {"version", 1},
+          {"world", world},
+          {"sources", sources},
+          {"settings", settings}};
 }
 
 std::string ErrorBudgetMarkdown(const Json& budget) {
@@ -98,6 +104,10 @@ std::string ErrorBudgetMarkdown(const Json& budget) {
       "# Error budget\n\nMean error (m) of each estimator setting with every source on (`all_on`), off (`all_off`), "
       "and each source's contribution: **alone** = only it on minus all off, **leave-one-out** = all on minus all "
       "but it. Brackets: 95% intervals over the trials (docs/field-model.md).\n";
+  if (budget.contains("world") && !budget.at("world").empty()) {
+    md += "\nWorld (all sources on):\n\n";
+    for (const Json& line : budget.at("world")) md += "- " + line.get<std::string>() + "\n";
+  }
   for (const Json& s : budget.at("settings")) {
     md += "\n## " + SettingName(s);
     if (s.at("params").size() > 0) md += " " + s.at("params").dump();

@@ -9,6 +9,7 @@
 
 #include "core/payload.h"
 #include "core/pose.h"
+#include "core/run_folder.h"
 #include "core/statistics.h"
 #include "core/string_printf.h"
 
@@ -128,6 +129,12 @@ ScoreReport ScoreEstimate(const std::vector<TruthMarker>& truth, const std::vect
   return report;
 }
 
+ScoreReport ScoreRunEstimate(const std::filesystem::path& run_dir, const std::vector<EstimatedPosition>& estimate) {
+  ScoreReport report = ScoreEstimate(ReadRunTruth(run_dir), estimate);
+  report.world = RunFolder(run_dir).ReadWorld();
+  return report;
+}
+
 Json ScoreReportJson(const ScoreReport& report) {
   Json codes = Json::array();
   for (const CodeScore& code : report.codes) {
@@ -144,11 +151,13 @@ Json ScoreReportJson(const ScoreReport& report) {
   const ErrorStats& e = report.errors;
   Json out = {{"located", e.count},
               {"codes", static_cast<int>(report.codes.size())},
-              {"error_m", stats(e)},
+              // null, not zeros (a perfect score), when nothing was located: there is no error.
+              {"error_m", e.count > 0 ? stats(e) : Json(nullptr)},
               {"unknown_payloads", report.unknown_payloads},
               {"per_code", codes}};
   if (report.surveyed_errors) out["surveyed_error_m"] = stats(*report.surveyed_errors);
   if (report.reference_floor) out["reference_floor_m"] = stats(*report.reference_floor);
+  out["world"] = report.world ? WorldToJson(*report.world) : Json();
   return out;
 }
 
@@ -160,9 +169,13 @@ std::string ScoreTable(const ScoreReport& report) {
                           error.c_str());
   }
   const ErrorStats& e = report.errors;
-  table += StringPrintf(
-      "located %d of %zu inventory codes: error mean %.4f m, SD %.4f m, median %.4f m, p90 %.4f m, max %.4f m\n",
-      e.count, report.codes.size(), e.mean, e.sd, e.median, e.p90, e.max);
+  if (e.count == 0) {
+    table += StringPrintf("located 0 of %zu inventory codes: no error to report\n", report.codes.size());
+  } else {
+    table += StringPrintf(
+        "located %d of %zu inventory codes: error mean %.4f m, SD %.4f m, median %.4f m, p90 %.4f m, max %.4f m\n",
+        e.count, report.codes.size(), e.mean, e.sd, e.median, e.p90, e.max);
+  }
   if (const std::optional<ErrorStats>& s = report.surveyed_errors) {
     table += StringPrintf("against the surveyed positions (%d codes): error mean %.4f m, SD %.4f m, median %.4f m\n",
                           s->count, s->mean, s->sd, s->median);
@@ -176,6 +189,10 @@ std::string ScoreTable(const ScoreReport& report) {
   if (report.unknown_payloads > 0) {
     table += StringPrintf("%d estimated payloads match no marker of the run\n", report.unknown_payloads);
   }
+  table += "world: " +
+           (report.world ? DescribeWorlds({report.world}).front()
+                         : "not recorded (real video, or a run folder from before manifest.json named its world)") +
+           "\n";
   return table;
 }
 

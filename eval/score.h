@@ -1,5 +1,6 @@
 #pragma once
 
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -7,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "core/json_io.h"
+#include "core/world.h"
 #include "estimator/estimate_io.h"
 #include "estimator/position_estimator.h"
 #include "eval/run_truth.h"
@@ -55,6 +57,7 @@ struct ScoreReport {
   std::optional<ErrorStats> surveyed_errors;  // SurveyedErrorStats(codes)
   std::optional<ErrorStats> reference_floor;  // over the located codes that have one
   int unknown_payloads = 0;                   // estimated payloads that are no marker of the run
+  std::optional<World> world;                 // the run's (RunFolder::ReadWorld), printed beside the figures
 };
 
 ErrorStats ComputeErrorStats(std::vector<double> errors);
@@ -73,5 +76,7 @@ std::string ScoreTable(const ScoreReport& report);
 
 // One sample per inventory code of the run.
 ScoreReport ScoreEstimate(const std::vector<TruthMarker>& truth, const std::vector<EstimatedPosition>& estimate);
+// ScoreEstimate against the run folder's markers.json, with its world (`eval score`).
+ScoreReport ScoreRunEstimate(const std::filesystem::path& run_dir, const std::vector<EstimatedPosition>& estimate);
 
 }  // namespace yardstick

@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/statistics.h"
 #include "core/string_printf.h"
+#include "core/world.h"
 #include "eval/score.h"
 
 namespace yardstick {
@@ -123,9 +124,15 @@ MergedSweep MergeSweepRows(std::vector<Json> rows) {
   Json summary = Json::array();
   for (const auto& [cell_key, members] : cells) {
     std::vector<double> means;
+    std::vector<std::optional<World>> worlds;
     int located = 0, codes = 0, with_covariance = 0, inside_95 = 0;
     bool counts_coverage = true;
     for (const Json* r : members) {
+      // Rows of shards written before trials recorded their world have none ("not recorded").
+      worlds.push_back(r->contains("world")
+                           ? std::optional<World>(WorldFromJson(
+                                 r->at("world"), "sweep row of trial " + r->at("trial").dump() + ": world."))
+                           : std::nullopt);
       located += r->at("located").get<int>();
       codes += r->at("codes").get<int>();
       // A trial that located nothing has no error (null): it counts in located_fraction only.
@@ -156,7 +163,8 @@ MergedSweep MergeSweepRows(std::vector<Json> rows) {
                  {"median_m", stats.median},
                  {"p5_m", Quantile(sorted, 0.05)},
                  {"p95_m", Quantile(sorted, 0.95)},
-                 {"ci95_m", {stats.mean - half_ci, stats.mean + half_ci}}};
+                 {"ci95_m", {stats.mean - half_ci, stats.mean + half_ci}},
+                 {"world", DescribeWorlds(worlds)}};
     if (means.empty()) {
       // No trial of the cell located a code: no error to average (0 would read as perfect).
       for (const char* figure : {"mean_of_mean_error_m", "sd_m", "median_m", "p5_m", "p95_m", "ci95_m"})
@@ -203,6 +211,22 @@ std::vector<Json> ReadShardRows(const std::filesystem::path& sweep_dir) {
   return rows;
 }
 
+std::string SweepWorldLines(const Json& summary) {
+  std::map<int, std::string> by_cell;  // one line per cell: every setting of a cell shares its world
+  std::set<std::string> distinct;
+  for (const Json& cell : summary.at("cells")) {
+    if (!cell.contains("world")) continue;
+    std::string text;
+    for (const Json& line : cell["world"]) text += (text.empty() ? "" : "; ") + line.get<std::string>();
+    by_cell.emplace(cell["cell"].get<int>(), text);
+    distinct.insert(text);
+  }
+  if (distinct.size() == 1) return "world: " + *distinct.begin() + "\n";
+  std::string lines;
+  for (const auto& [cell, text] : by_cell) lines += StringPrintf("world of cell %d: %s\n", cell, text.c_str());
+  return lines;
+}
+
 std::string SweepSummaryTable(const Json& summary) {
   std::string table = StringPrintf("%-6s %-40s %-6s %-9s %-6s %7s %10s %10s %22s %10s\n", "cell", "params", "method",
                                    "keypoints", "pnp", "trials", "located", "mean (m)", "95% CI (m)", "in 95% ell");
@@ -223,6 +247,7 @@ std::string SweepSummaryTable(const Json& summary) {
     table += prefix + StringPrintf("%10.4f   [%.4f, %.4f] %10s\n", cell["mean_of_mean_error_m"].get<double>(),
                                    cell["ci95_m"][0].get<double>(), cell["ci95_m"][1].get<double>(), coverage.c_str());
   }
+  table += SweepWorldLines(summary);
   return table;
 }
 

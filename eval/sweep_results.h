@@ -28,6 +28,9 @@ std::vector<Json> ReadShardRows(const std::filesystem::path& sweep_dir);
 // The summary's cells as the text table `sweep merge` prints: params, setting, trials, share
 // located, mean error with its 95% interval, ellipsoid coverage.
 std::string SweepSummaryTable(const Json& summary);
+// The summary's worlds (each cell's "world", core/world.h): one line when every cell shares one,
+// else a line per cell. SweepSummaryTable ends with them.
+std::string SweepWorldLines(const Json& summary);
 
 // The row's `method`, "paper" when it has none.
 std::string SweepRowMethod(const Json& row);

@@ -8,6 +8,7 @@
 #include "detector/segmenter.h"
 #include "estimator/position_estimator.h"
 #include "eval/score.h"
+#include "renderer/field_sources.h"
 #include "renderer/run_folder_writer.h"
 #include "renderer/scene.h"
 #include "renderer/scene_yaml.h"
@@ -66,6 +67,7 @@ Json SweepRowJson(const SweepRow& row) {
   if (row.surveyed_mean_m) out["surveyed_mean_m"] = *row.surveyed_mean_m;
   if (row.surveyed_sd_m) out["surveyed_sd_m"] = *row.surveyed_sd_m;
   if (row.surveyed_median_m) out["surveyed_median_m"] = *row.surveyed_median_m;
+  if (row.world) out["world"] = WorldToJson(*row.world);
   return out;
 }
 
@@ -114,6 +116,7 @@ std::vector<SweepRow> RunSweepTrial(const SweepConfig& config, const TrialSpec& 
     row.sd_m = report.errors.sd;
     row.median_m = report.errors.median;
     row.max_m = report.errors.max;
+    row.world = MakeWorld(scene, row.frames);
     if (report.surveyed_errors) {
       row.surveyed_mean_m = report.surveyed_errors->mean;
       row.surveyed_sd_m = report.surveyed_errors->sd;

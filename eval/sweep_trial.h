@@ -15,6 +15,7 @@
 
 #include "core/frame_source.h"
 #include "core/json_io.h"
+#include "core/world.h"
 #include "estimator/pose/pnp.h"
 #include "eval/sweep_config.h"
 
@@ -49,6 +50,7 @@ struct SweepRow {
   // The error against the surveyed positions (docs/field-model.md §4), when the scene has a
   // survey error and the trial located a code; the row's JSON leaves them out otherwise.
   std::optional<double> surveyed_mean_m, surveyed_sd_m, surveyed_median_m;
+  std::optional<World> world;  // the trial's scene and field sources (renderer/field_sources.h)
 };
 
 // The shard file's JSON object of a row (the keys `sweep merge` reads).

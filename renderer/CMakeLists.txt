@@ -2,12 +2,14 @@
 # Owned by the renderer's scene-model work; the GL backend and the sensor model live in
 # gl/ and sensor/ with their own targets.
 add_library(yardstick_renderer
+  field_sources.cc
   ground_truth.cc
   memory_frame_source.cc
   run_folder_writer.cc
   scene_layout.cc
   scene_yaml.cc
   scene_yaml_code_sheets.cc
+  scene_yaml_field_sources.cc
   scene_yaml_markers.cc
   scene_yaml_objects.cc
   scene_yaml_settings.cc

@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/parallel_for.h"
 #include "core/progress.h"
+#include "renderer/field_sources.h"
 #include "renderer/sensor/rolling_shutter.h"
 #include "renderer/video/video_codec.h"
 #include "yardstick/version.h"
@@ -265,6 +266,7 @@ RenderRunSummary RenderRun(const Scene& scene, const RendererFactory& factory, c
                          {"command", "render"},
                          {"scene", scene.source_file.string()},
                          {"parameters", options.parameters},
+                         {"world", WorldToJson(MakeWorld(scene, frames))},
                          {"counts",
                           {{"frames", frames},
                            {"frames_in_flight", scene.frame_count},

@@ -14,6 +14,7 @@
 
 #include "core/camera.h"
 #include "core/pose.h"
+#include "core/world.h"  // FieldSource
 
 namespace yardstick {
 
@@ -147,6 +148,9 @@ struct Scene {
   SensorSpec sensor;
   std::vector<TrajectoryKeyframe> trajectory;
   std::vector<VibrationComponent> vibration;  // empty: no vibration
+  // The sources drawn once when the scene was loaded (calibration, survey, curl, flight), with
+  // the settings they were drawn from; FieldSources (renderer/field_sources.h) adds the rest.
+  std::vector<FieldSource> drawn_sources;
 };
 
 }  // namespace yardstick

@@ -134,6 +134,7 @@ Scene ParseSceneYaml(const std::string& text, const fs::path& source, std::optio
     }
   }
   marker_nodes.insert(marker_nodes.end(), object_nodes.begin(), object_nodes.end());
+  bool bends_given = false;
   std::map<std::string, size_t> ids, payloads;
   std::set<std::string> object_ids;
   for (size_t i = 0; i < scene.markers.size(); ++i) {
@@ -142,6 +143,7 @@ Scene ParseSceneYaml(const std::string& text, const fs::path& source, std::optio
     // A code given its own bend (markers[].bend_deg, as a resolved scene writes it) keeps it.
     const bool listed = i >= ground_codes.size() && i < ground_codes.size() + markers.size();
     const bool own_bend = listed && markers[i - ground_codes.size()]["bend_deg"].IsDefined();
+    bends_given = bends_given || own_bend;
     if (code_sheets.enabled() && !own_bend) m.bend_deg = scene_yaml::DrawCodeBendDeg(code_sheets, scene.seed, i);
     if (!ids.emplace(m.id, i).second) top.Fail(marker_nodes[i], "id", "'" + m.id + "'", "marker ids must be unique");
     if (!payloads.emplace(m.payload, i).second)
@@ -172,6 +174,11 @@ Scene ParseSceneYaml(const std::string& text, const fs::path& source, std::optio
     throw InputError(YamlWhere(source, t.node().Mark()) + ": " + e.what());
   }
   const double duration = scene.trajectory.back().time_s - scene.trajectory.front().time_s;
+  const bool surveyed_positions_given =
+      std::any_of(scene.markers.begin(), scene.markers.end(), [](const MarkerSpec& m) { return m.surveyed_position; });
+  for (FieldSource& source :
+       scene_yaml::DrawnSources(survey, surveyed_positions_given, code_sheets, bends_given, trajectory))
+    scene.drawn_sources.push_back(std::move(source));
 
   if (top.Has("frames")) {
     scene.frame_count = top.Int("frames", 0);

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <vector>
 
 #include "core/yaml_reader.h"
 #include "renderer/scene.h"
@@ -50,5 +51,13 @@ TrajectorySpec ParseTrajectory(YamlMapReader& t);
 void ParseCalibration(YamlMapReader& c, Scene* scene);
 // `survey`: the placement, print and tape-measure errors (renderer/setup_bias.h).
 SurveySpec ParseSurvey(YamlMapReader& s);
+
+// Scene::drawn_sources in words (scene_yaml_field_sources.cc): the calibration's, and the rest's
+// once the whole file is parsed; "given" where a resolved scene lists the drawn values instead.
+FieldSource CalibrationSource(const CalibrationErrorSpec& spec);
+FieldSource GivenCalibrationSource();
+std::vector<FieldSource> DrawnSources(const SurveySpec& survey, bool surveyed_positions_given,
+                                      const CodeSheetSpec& code_sheets, bool bends_given,
+                                      const TrajectorySpec& trajectory);
 
 }  // namespace yardstick::scene_yaml

@@ -28,6 +28,7 @@ void ParseCalibration(YamlMapReader& c, Scene* scene) {
     e.Finish();
     if (!spec.enabled()) return;  // all zero: the user's camera is the true one
     calibrated = CalibratedCamera(truth, DrawCalibrationError(spec, scene->seed));
+    scene->drawn_sources.push_back(CalibrationSource(spec));
     at = e.node();
     field = c.Field("calibration_error");
   } else if (has_explicit) {
@@ -46,6 +47,7 @@ void ParseCalibration(YamlMapReader& c, Scene* scene) {
         calibrated.distortion[i] = k.Number(d[i], IndexedField(k.Field("distortion"), i));
     }
     k.Finish();
+    scene->drawn_sources.push_back(GivenCalibrationSource());
     at = k.node();
     field = c.Field("calibrated");
   } else {

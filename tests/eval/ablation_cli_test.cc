@@ -46,6 +46,12 @@ TEST_F(AblationCliTest, WritesTablesAndPlotsDeterministically) {
     EXPECT_TRUE(fs::exists(a / name)) << name;
   }
   EXPECT_EQ(ReadJsonFile(a / "ablation.json")["cells"].size(), 16u);  // 4 variants x 2 keypoint sets x 2 solvers
+  // The report names the world its run was rendered in (manifest.json's "world").
+  EXPECT_NE(ReadText(a / "ablation.md").find("- test_estimate ("), std::string::npos);
+  const Json runs = ReadJsonFile(a / "ablation.json")["runs"];
+  ASSERT_EQ(runs.size(), 1u);
+  EXPECT_EQ(runs[0]["world"]["seed"], 1);
+  EXPECT_EQ(runs[0]["world"]["scene"], "test_estimate");
   for (const char* name : {"errors.png", "pairs_sin_vs_error.png", "trajectory.png"}) {
     const cv::Mat image = ReadImageBgr8(a / name);
     EXPECT_EQ(image.cols, 1200) << name;

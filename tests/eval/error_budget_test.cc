@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/world.h"
 #include "eval/report_files.h"
 #include "eval/sweep_results.h"
 
@@ -41,6 +42,10 @@ MergedSweep BudgetSweep(double d, bool blur_alone_locates = true) {
                     {"sd_m", 0.0},
                     {"median_m", 0.0},
                     {"max_m", 0.0}});
+    // Every case's trials name their world; all_on's has the source on (what the budget takes apart).
+    World world{.scene = "field", .scene_file = "scenes/field.yaml", .seed = static_cast<uint64_t>(t), .frames = 6};
+    if (kCases[cell] == "all_on") world.field_sources = {{"blur", "3 px"}, {"reference_code", "5 mm"}};
+    rows.back()["world"] = WorldToJson(world);
   }
   return MergeSweepRows(rows);
 }
@@ -65,6 +70,14 @@ TEST(ErrorBudgetTest, ContributionsAreDifferencesOfTheCases) {
   EXPECT_NEAR(Half(s.at("all_on")), 1.96 * d, 1e-12);
   EXPECT_NEAR(Half(blur.at("alone")), std::sqrt(2.0) * 1.96 * d, 1e-12);
   EXPECT_NEAR(Mean(s.at("floor")), 0.05, 1e-12);  // only:reference_code
+}
+
+TEST(ErrorBudgetTest, NamesTheWorldOfItsAllOnCase) {
+  const Json budget = ErrorBudgetJson(BudgetSweep(0.005).summary);
+  const std::string all_on = "field (scenes/field.yaml), 6 frames, seeds 0, 1: blur (3 px); reference_code (5 mm)";
+  EXPECT_EQ(budget.at("world"), (Json{all_on}));
+  EXPECT_NE(ErrorBudgetMarkdown(budget).find("World (all sources on):\n\n- " + all_on + "\n"), std::string::npos)
+      << ErrorBudgetMarkdown(budget);
 }
 
 TEST(ErrorBudgetTest, ACaseThatLocatedNothingHasNoContribution) {

@@ -38,7 +38,8 @@ std::vector<std::string> Keys(const Json& object) {
 
 TEST(ScoreReportJsonTest, KeysInOrder) {
   const Json json = ScoreReportJson(Report());
-  EXPECT_EQ(Keys(json), (std::vector<std::string>{"located", "codes", "error_m", "unknown_payloads", "per_code"}));
+  EXPECT_EQ(Keys(json),
+            (std::vector<std::string>{"located", "codes", "error_m", "unknown_payloads", "per_code", "world"}));
   EXPECT_EQ(Keys(json["error_m"]), (std::vector<std::string>{"mean", "sd", "median", "p90", "max"}));
   ASSERT_EQ(json["per_code"].size(), 3u);
   for (const Json& code : json["per_code"]) {
@@ -76,7 +77,7 @@ TEST(ScoreTableTest, ALinePerCodeThenTheStatistics) {
     lines.push_back(table.substr(start, end - start));
     start = end + 1;
   }
-  ASSERT_EQ(lines.size(), 6u);  // header, 3 codes, statistics, unknown payloads
+  ASSERT_EQ(lines.size(), 7u);  // header, 3 codes, statistics, unknown payloads, world
   EXPECT_EQ(lines[0].rfind("marker", 0), 0u);
   EXPECT_NE(lines[0].find("error (m)"), std::string::npos);
   EXPECT_EQ(lines[1].rfind("I0 ", 0), 0u);
@@ -87,6 +88,27 @@ TEST(ScoreTableTest, ALinePerCodeThenTheStatistics) {
   EXPECT_NE(lines[3].find("not_seen"), std::string::npos);
   EXPECT_EQ(lines[4].rfind("located 1 of 3 inventory codes: error mean 0.3000 m", 0), 0u) << lines[4];
   EXPECT_EQ(lines[5], "1 estimated payloads match no marker of the run");
+  EXPECT_EQ(lines[6].rfind("world: not recorded", 0), 0u) << lines[6];
+}
+
+TEST(ScoreTableTest, NamesTheRunsWorld) {
+  ScoreReport report = Report();
+  report.world = World{.scene = "paper_field", .scene_file = "scenes/paper_field.yaml", .seed = 4, .frames = 300};
+  report.world->field_sources = {{"rolling_shutter", "readout 27 ms"}};
+  EXPECT_NE(ScoreTable(report).find("\nworld: paper_field (scenes/paper_field.yaml), 300 frames, seed 4: "
+                                    "rolling_shutter (readout 27 ms)\n"),
+            std::string::npos)
+      << ScoreTable(report);
+  EXPECT_EQ(ScoreReportJson(report)["world"]["seed"], 4);
+  EXPECT_TRUE(ScoreReportJson(Report())["world"].is_null());
+}
+
+TEST(ScoreTableTest, NothingLocatedHasNoErrorNotAPerfectOne) {
+  const ScoreReport report = ScoreEstimate({Marker("I0", false, "YS1:I:A", {1, 0, 0})}, {});
+  EXPECT_NE(ScoreTable(report).find("located 0 of 1 inventory codes: no error to report"), std::string::npos)
+      << ScoreTable(report);
+  EXPECT_EQ(ScoreTable(report).find("error mean"), std::string::npos);
+  EXPECT_TRUE(ScoreReportJson(report)["error_m"].is_null());
 }
 
 TEST(ScoreTableTest, NoUnknownPayloadLineWhenThereAreNone) {

@@ -101,6 +101,7 @@ TEST(SweepRowJsonTest, RowsRoundTripThroughMergeSweepRows) {
       row.pnp = pnp;
       row.located = 2 + t % 2;
       row.mean_m = 0.01 * (t + 1) * (pnp == PnpMethod::kEpnp ? 2 : 1);
+      row.world = World{.scene = "yard", .scene_file = "scenes/yard.yaml", .seed = row.seed, .frames = 12};
       rows.push_back(Json::parse(SweepRowJson(row).dump()));
     }
   }
@@ -114,6 +115,7 @@ TEST(SweepRowJsonTest, RowsRoundTripThroughMergeSweepRows) {
   first.seed = 1000;
   first.located = 2;
   first.mean_m = 0.02;
+  first.world = World{.scene = "yard", .scene_file = "scenes/yard.yaml", .seed = 1000, .frames = 12};
   EXPECT_EQ(merged.rows[0], SweepRowJson(first));
   const Json& cells = merged.summary.at("cells");
   ASSERT_EQ(cells.size(), 4u);  // 2 cells x 2 solvers
@@ -129,7 +131,15 @@ TEST(SweepRowJsonTest, RowsRoundTripThroughMergeSweepRows) {
     EXPECT_EQ(cell.at("with_covariance"), 6);
     EXPECT_EQ(cell.at("inside_95"), 4);
     EXPECT_DOUBLE_EQ(cell.at("coverage_95").get<double>(), 4.0 / 6.0);
+    // The cell's world: its two trials' seeds on one line.
+    ASSERT_EQ(cell.at("world").size(), 1u);
+    EXPECT_EQ(cell.at("world")[0], std::string("yard (scenes/yard.yaml), 12 frames, seeds ") +
+                                       (c ? "1002, 1003" : "1000, 1001") +
+                                       ": no field source on (the paper's world: "
+                                       "global shutter, exact calibration, lossless frames, flat codes at their "
+                                       "surveyed places)");
   }
+  EXPECT_EQ(SweepWorldLines(merged.summary).rfind("world of cell 0: yard", 0), 0u);
 }
 
 // Each key `sweep merge` needs is one SweepRowJson writes: without it, the merge refuses the row by
@@ -257,6 +267,10 @@ TEST_F(SweepTrialTest, ARowPerSettingOnBlankFrames) {
     EXPECT_EQ(row.located, 0);
     EXPECT_EQ(row.with_covariance, 0);
     EXPECT_EQ(row.inside_95, 0);
+    ASSERT_TRUE(row.world.has_value());  // the trial's world, as a run folder's manifest names it
+    EXPECT_EQ(row.world->scene, scene.name);
+    EXPECT_EQ(row.world->seed, trial.seed);
+    EXPECT_EQ(row.world->frames, 3);
   }
 }
 

@@ -1,7 +1,7 @@
 # Scene model, trajectories, layout and ground-truth geometry: no GL needed.
 yardstick_add_test(renderer_scene_test
   SOURCES scene_yaml_test.cc trajectory_test.cc ground_truth_test.cc scene_layout_test.cc paper_yard_test.cc
-          rolling_shutter_truth_test.cc paper_field_test.cc
+          rolling_shutter_truth_test.cc paper_field_test.cc field_sources_test.cc
   LIBS yardstick::renderer yardstick::core opencv_core opencv_calib3d)
 
 # The setup biases (calibration error, survey, print scale) through the scene parser: no GL.

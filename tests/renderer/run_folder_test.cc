@@ -22,6 +22,7 @@
 #include "core/marker_geometry.h"
 #include "core/pose.h"
 #include "core/run_folder.h"
+#include "renderer/field_sources.h"
 #include "renderer/ground_truth.h"
 #include "renderer/memory_frame_source.h"
 #include "renderer/render_pipeline.h"
@@ -215,6 +216,13 @@ TEST_F(RunFolderTest, GroundTruthFilesAgreeWithEachOther) {
   const Json manifest = ReadJsonFile(out / "manifest.json");
   EXPECT_EQ(manifest["status"], "ok");
   EXPECT_EQ(manifest["counts"]["frames_with_ground_code"], 8);
+  // The world it was rendered in, as every report names it (core/world.h).
+  const std::optional<World> world = run.ReadWorld();
+  ASSERT_TRUE(world.has_value());
+  EXPECT_EQ(world->frames, 8);
+  EXPECT_TRUE(world->sensor);
+  EXPECT_EQ(world->seed, MakeScene().seed);
+  EXPECT_EQ(world->field_sources.size(), FieldSources(MakeScene()).size());
   // The resolved scene renders the same markers again.
   const Scene resolved = LoadSceneFile(out / "scene.yaml");
   EXPECT_EQ(resolved.markers.size(), 3u);
