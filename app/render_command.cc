@@ -89,7 +89,7 @@ void RegisterRenderCommand(CLI::App& app, CommandAction& action) {
                    ->check(CLI::Validator(CheckSeedText, "SEED"));
   cmd->add_option("--jobs", options.jobs,
                   "Worker threads, each with its own backend; 0 = all cores (output does not depend on it)")
-      ->capture_default_str()
+      ->default_val(0)
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--sensor", flags->sensor, "on, or off for the ideal image (lens distortion is kept)")
       ->capture_default_str()
