@@ -359,16 +359,22 @@ std::vector<InventoryObject> GenerateLayout(const LayoutSpec& spec, uint64_t lay
   // itself, so every yard that lays out in one pass stays as it was.
   std::vector<InventoryObject> objects;
   LayoutFailure failure;
+  int passes = 0;
   for (int restart = 0; restart <= kLayoutRestarts; ++restart) {
+    ++passes;
     if (TryLayout(spec, LayoutRestartSeed(layout_seed, restart), occupied, keep_clear, &objects, &failure))
       return objects;
+    // The first object failed with nothing of this pass placed: the region has no room for it
+    // whatever the earlier objects did, and another pass only repeats the search (fuzz finding
+    // F7: a ground code covering the region spent 33 passes, 3 s, to say so).
+    if (failure.object == 1) break;
   }
   throw InputError("inventory: the scene is too crowded for its region: object " + std::to_string(failure.object) +
                    " of count = " + std::to_string(spec.count) + " (with its " + std::to_string(failure.codes) +
-                   " codes) found no free place in " + std::to_string(failure.tries) + " tries, in each of " +
-                   std::to_string(kLayoutRestarts + 1) +
-                   " whole layouts; enlarge inventory.region, reduce inventory.count or inventory.min_gap_m, or "
-                   "enlarge the faces");
+                   " codes) found no free place in " + std::to_string(failure.tries) + " tries, " +
+                   (passes == 1 ? std::string("with no other object placed yet")
+                                : "in each of " + std::to_string(passes) + " whole layouts") +
+                   "; enlarge inventory.region, reduce inventory.count or inventory.min_gap_m, or enlarge the faces");
 }
 
 }  // namespace yardstick

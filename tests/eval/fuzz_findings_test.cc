@@ -68,5 +68,12 @@ TEST(FuzzFindingsTest, DistortionMatrixWithNonNumericRowsIsRefusedBeforeAllocati
   EXPECT_NE(message.find("got rows not an integer, cols 5"), std::string::npos) << message;
 }
 
+TEST(FuzzFindingsTest, GroundCodeOverTheWholeRegionIsRefusedInOnePass) {  // F7
+  const std::string message =
+      InputErrorOf([] { LoadSceneFile(kFindings / "F7-scene_ground_code_over_the_region.yaml"); });
+  EXPECT_NE(message.find("too crowded for its region"), std::string::npos) << message;
+  EXPECT_NE(message.find("with no other object placed yet"), std::string::npos) << message;
+}
+
 }  // namespace
 }  // namespace yardstick

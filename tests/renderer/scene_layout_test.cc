@@ -134,6 +134,22 @@ TEST(SceneLayoutTest, ATooCrowdedRegionFailsAfterItsRestartsSayingSo) {
   }
 }
 
+// Fuzz finding F7: with no room for even the first object (a ground code 50 m wide over the
+// whole ring), no restart can help; the layout says so after one pass instead of 33.
+TEST(SceneLayoutTest, NoRoomForTheFirstObjectFailsWithoutRestarting) {
+  MarkerSpec ground;
+  ground.kind = MarkerKind::kGround;
+  ground.side_m = 50.0;
+  try {
+    GenerateLayout(Yard(), 1, {}, {ground});
+    FAIL() << "objects were placed under the ground code";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("object 1 of count"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("with no other object placed yet"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).find("whole layouts"), std::string::npos) << e.what();
+  }
+}
+
 TEST(SceneLayoutTest, RestartsOnlyWhereThePassFromTheLayoutSeedFails) {
   EXPECT_EQ(LayoutRestartSeed(3, 0), 3u);
   EXPECT_NE(LayoutRestartSeed(3, 1), 3u);
