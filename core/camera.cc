@@ -1,5 +1,6 @@
 #include "core/camera.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -10,6 +11,7 @@
 #include "core/distortion.h"
 #include "core/error.h"
 #include "core/input_file.h"
+#include "core/yaml_reader.h"
 
 namespace yardstick {
 
@@ -70,95 +72,109 @@ void CameraModel::Check() const {
   }
 }
 
-CameraModel ReadCameraYaml(const std::filesystem::path& path) {
-  CheckInputFile(path, InputKind::kCameraYaml);
-  cv::FileStorage fs;
-  try {
-    if (!fs.open(path.string(), cv::FileStorage::READ))
-      throw InputError("cannot read camera file '" + path.string() + "'");
-  } catch (const cv::Exception& e) {
-    throw InputError("camera file '" + path.string() + "' is not valid OpenCV YAML: " + e.what());
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::exception& e) {
-    // FileStorage's parser lets std::length_error out on an empty key (fuzz finding F1).
-    throw InputError("camera file '" + path.string() + "' is not valid OpenCV YAML: " + e.what());
+namespace {
+
+std::string CameraFile(const std::filesystem::path& path) { return "camera file '" + path.string() + "'"; }
+
+// A scalar of camera.yaml as T; InputError naming the field and the value otherwise.
+template <typename T>
+T CameraScalar(const YAML::Node& node, const std::string& field, const std::filesystem::path& path,
+               const char* expected) {
+  if (node.IsScalar()) {
+    try {
+      return node.as<T>();
+    } catch (const YAML::Exception&) {
+    }
   }
-  CameraModel camera;
-  try {
-    const auto need = [&](const char* name) {
-      cv::FileNode node = fs[name];
-      if (node.empty()) throw InputError("camera file '" + path.string() + "': missing field '" + name + "'");
-      return node;
+  throw InputError(CameraFile(path) + ": " + field + " = " + YamlValueText(node) + ": expected " + expected);
+}
+
+// The values of an opencv-matrix ({rows, cols, dt, data}), its declared shape checked against
+// `allowed` (rows x cols) before any value is read (fuzz findings F5, F6).
+std::vector<double> MatrixValues(const YAML::Node& node, const std::string& field, const std::filesystem::path& path,
+                                 const std::vector<std::pair<int, int>>& allowed, const std::string& shapes) {
+  // IsDefined first: asking a missing key anything else throws yaml-cpp's InvalidNode.
+  const auto scalar = [&](const char* key) { return node[key].IsDefined() && node[key].IsScalar(); };
+  const bool shaped = node.IsMap() && scalar("rows") && scalar("cols");
+  int rows = -1, cols = -1;
+  if (shaped) {
+    rows = CameraScalar<int>(node["rows"], field + ".rows", path, "an integer");
+    cols = CameraScalar<int>(node["cols"], field + ".cols", path, "an integer");
+  }
+  if (std::find(allowed.begin(), allowed.end(), std::make_pair(rows, cols)) == allowed.end()) {
+    const auto declared = [&](const char* key) {
+      return node.IsMap() && node[key].IsDefined() ? YamlValueText(node[key]) : std::string("(missing)");
     };
-    camera.width = static_cast<int>(need("image_width"));
-    camera.height = static_cast<int>(need("image_height"));
-    cv::Mat k, d;
-    // Check the matrix's declared shape before FileStorage allocates it (`cols: s` asked for 48 GB).
-    const cv::FileNode matrix = need("camera_matrix");
-    if (!matrix.isMap() || !matrix["rows"].isInt() || !matrix["cols"].isInt() ||
-        static_cast<int>(matrix["rows"]) != 3 || static_cast<int>(matrix["cols"]) != 3) {
-      throw InputError("camera file '" + path.string() +
-                       "': camera_matrix must be 3x3 (an opencv-matrix with rows: 3 and cols: 3)");
-    }
-    matrix >> k;
-    if (k.rows != 3 || k.cols != 3) {
-      throw InputError("camera file '" + path.string() + "': camera_matrix must be 3x3, got " + std::to_string(k.rows) +
-                       "x" + std::to_string(k.cols));
-    }
-    k.convertTo(k, CV_64F);
-    camera.fx = k.at<double>(0, 0);
-    camera.fy = k.at<double>(1, 1);
-    camera.cx = k.at<double>(0, 2);
-    camera.cy = k.at<double>(1, 2);
-    // Required: a file that forgot its lens must not pass for a pinhole camera. No distortion
-    // is said outright, by an empty list or by zeros (what WriteCameraYaml writes).
-    cv::FileNode dist = fs["distortion_coefficients"];
-    if (dist.empty()) {
-      throw InputError("camera file '" + path.string() +
-                       "': missing field 'distortion_coefficients' (k1 k2 p1 p2 [k3]; [] for none)");
-    }
-    std::vector<double> coefficients;
-    if (dist.isSeq()) {
-      dist >> coefficients;  // a plain list
-    } else {
-      // An opencv-matrix, as WriteCameraYaml writes; its declared shape checked first, as the
-      // camera matrix's (`rows: x` asked for 80 GB, fuzz finding F6).
-      const bool shaped = dist.isMap() && dist["rows"].isInt() && dist["cols"].isInt();
-      const int rows = shaped ? static_cast<int>(dist["rows"]) : -1,
-                cols = shaped ? static_cast<int>(dist["cols"]) : -1;
-      if (rows < 0 || cols < 0 || rows > 5 || cols > 5 || (rows * cols != 0 && rows * cols != 4 && rows * cols != 5)) {
-        throw InputError("camera file '" + path.string() +
-                         "': distortion_coefficients must be a list or an opencv-matrix of 4 or 5 values (rows: 1, "
-                         "cols: 5), got rows " +
-                         (dist["rows"].isInt() ? std::to_string(static_cast<int>(dist["rows"])) : "not an integer") +
-                         ", cols " +
-                         (dist["cols"].isInt() ? std::to_string(static_cast<int>(dist["cols"])) : "not an integer"));
-      }
-      dist >> d;
-      if (!d.empty()) {
-        d.convertTo(d, CV_64F);
-        coefficients.assign(d.begin<double>(), d.end<double>());
-      }
-    }
-    if (coefficients.size() != 0 && coefficients.size() != 4 && coefficients.size() != 5) {
-      throw InputError("camera file '" + path.string() + "': distortion_coefficients must hold 4 or 5 values, got " +
-                       std::to_string(coefficients.size()));
-    }
-    for (size_t i = 0; i < coefficients.size(); ++i) camera.distortion[i] = coefficients[i];
-  } catch (const cv::Exception& e) {
-    // FileStorage asserts on a field of the wrong shape (a list where a map is expected).
-    throw InputError("camera file '" + path.string() + "' is malformed: " + e.err);
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::exception& e) {
-    // FileStorage lets std::length_error and friends out on some malformed keys (fuzz finding F1).
-    throw InputError("camera file '" + path.string() + "' is malformed: " + e.what());
+    throw InputError(CameraFile(path) + ": " + field + " must be " + shapes + ", got rows " + declared("rows") +
+                     ", cols " + declared("cols"));
   }
+  for (const auto& entry : node) {  // a garbled key (F1's ": d") is no opencv-matrix
+    const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "";
+    if (key != "rows" && key != "cols" && key != "dt" && key != "data") {
+      throw InputError(CameraFile(path) + ": " + field + " has the key " + YamlValueText(entry.first) +
+                       "; an opencv-matrix holds rows, cols, dt and data");
+    }
+  }
+  const YAML::Node data = node["data"];
+  if (!data.IsDefined() || !data.IsSequence() || data.size() != static_cast<size_t>(rows) * static_cast<size_t>(cols)) {
+    throw InputError(CameraFile(path) + ": " + field + ".data must list rows x cols = " + std::to_string(rows * cols) +
+                     " numbers");
+  }
+  std::vector<double> values;
+  for (size_t i = 0; i < data.size(); ++i)
+    values.push_back(CameraScalar<double>(data[i], IndexedField(field + ".data", i), path, "a number"));
+  return values;
+}
+
+}  // namespace
+
+// Read with yaml-cpp, not cv::FileStorage: OpenCV 4.6's YAML parser never returns on some
+// 130-byte inputs (fuzz finding F8) and allocates whatever a matrix header claims (F5, F6).
+// WriteCameraYaml still writes through FileStorage, so files keep OpenCV's layout.
+CameraModel ReadCameraYaml(const std::filesystem::path& path) {
+  std::string text = ReadInputFile(path, InputKind::kCameraYaml);
+  // OpenCV's "%YAML:1.0" is no YAML directive (that is "%YAML 1.0"): blank it, keeping lines.
+  if (text.rfind("%YAML:", 0) == 0) text.replace(0, std::min(text.find('\n'), text.size()), "");
+  const YAML::Node root = LoadYamlText(text, path);
+  if (!root.IsMap()) throw InputError(CameraFile(path) + ": expected a map of image_width, image_height, ...");
+  const auto need = [&](const char* name) {
+    const YAML::Node node = root[name];
+    if (!node.IsDefined() || node.IsNull()) throw InputError(CameraFile(path) + ": missing field '" + name + "'");
+    return node;
+  };
+  CameraModel camera;
+  camera.width = CameraScalar<int>(need("image_width"), "image_width", path, "an integer");
+  camera.height = CameraScalar<int>(need("image_height"), "image_height", path, "an integer");
+  const std::vector<double> k = MatrixValues(need("camera_matrix"), "camera_matrix", path, {{3, 3}},
+                                             "3x3 (an opencv-matrix with rows: 3 and cols: 3)");
+  camera.fx = k[0];
+  camera.fy = k[4];
+  camera.cx = k[2];
+  camera.cy = k[5];
+  // Required: a file that forgot its lens must not pass for a pinhole camera. No distortion
+  // is said outright, by an empty list or by zeros (what WriteCameraYaml writes).
+  const YAML::Node dist = root["distortion_coefficients"];
+  if (!dist.IsDefined()) {
+    throw InputError(CameraFile(path) + ": missing field 'distortion_coefficients' (k1 k2 p1 p2 [k3]; [] for none)");
+  }
+  std::vector<double> coefficients;
+  if (dist.IsSequence()) {  // a plain list
+    for (size_t i = 0; i < dist.size(); ++i)
+      coefficients.push_back(
+          CameraScalar<double>(dist[i], IndexedField("distortion_coefficients", i), path, "a number"));
+  } else {  // an opencv-matrix, as WriteCameraYaml writes
+    coefficients = MatrixValues(dist, "distortion_coefficients", path, {{0, 0}, {1, 4}, {4, 1}, {1, 5}, {5, 1}},
+                                "a list or an opencv-matrix of 4 or 5 values (rows: 1, cols: 5)");
+  }
+  if (coefficients.size() != 0 && coefficients.size() != 4 && coefficients.size() != 5) {
+    throw InputError(CameraFile(path) + ": distortion_coefficients must hold 4 or 5 values, got " +
+                     std::to_string(coefficients.size()));
+  }
+  for (size_t i = 0; i < coefficients.size(); ++i) camera.distortion[i] = coefficients[i];
   try {
     camera.Check();
   } catch (const InputError& e) {
-    throw InputError("camera file '" + path.string() + "': " + e.what());
+    throw InputError(CameraFile(path) + ": " + e.what());
   }
   return camera;
 }

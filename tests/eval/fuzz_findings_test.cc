@@ -8,6 +8,7 @@
 
 #include "core/camera.h"
 #include "core/error.h"
+#include "estimator/estimate_io.h"
 #include "estimator/pose/site_map.h"
 #include "eval/sweep_config.h"
 #include "renderer/scene_yaml.h"
@@ -62,10 +63,21 @@ TEST(FuzzFindingsTest, CameraMatrixWithNonNumericColsIsRefusedBeforeAllocating) 
 TEST(FuzzFindingsTest, DistortionMatrixWithNonNumericRowsIsRefusedBeforeAllocating) {  // F6
   const std::string message =
       InputErrorOf([] { ReadCameraYaml(kFindings / "F6-camera_distortion_non_numeric_rows.yaml"); });
-  EXPECT_NE(message.find("distortion_coefficients must be a list or an opencv-matrix of 4 or 5 values"),
-            std::string::npos)
-      << message;
-  EXPECT_NE(message.find("got rows not an integer, cols 5"), std::string::npos) << message;
+  EXPECT_NE(message.find("distortion_coefficients.rows = 'x': expected an integer"), std::string::npos) << message;
+}
+
+// OpenCV's FileStorage never returned on these 130 bytes (over 5 min in the gcc build): the
+// reader now parses with yaml-cpp, and the test would time out as it did.
+TEST(FuzzFindingsTest, CameraFileThatHungOpenCvsParserIsBadInput) {  // F8
+  const std::filesystem::path file = kFindings / "F8-camera_opencv_parser_hang.yaml";
+  EXPECT_NE(InputErrorOf([&] { ReadCameraYaml(file); }).find(file.string()), std::string::npos);
+}
+
+TEST(FuzzFindingsTest, EstimateWithANumericFormatIsBadInput) {  // F9
+  EXPECT_NE(InputErrorOf([] {
+              ReadEstimatedPositions(kFindings / "F9-estimate_numeric_format.json");
+            }).find("field 'format' is not"),
+            std::string::npos);
 }
 
 TEST(FuzzFindingsTest, GroundCodeOverTheWholeRegionIsRefusedInOnePass) {  // F7
