@@ -202,7 +202,8 @@ std::vector<EstimatedPosition> ReadEstimatedPositions(const std::filesystem::pat
   } catch (const nlohmann::json::exception& e) {  // ReadJsonFile maps parse errors, not out_of_range
     throw InputError(where + ": not valid JSON (" + e.what() + ")");
   }
-  if (!doc.is_object() || doc.value("format", "") != std::string(kEstimateFormat)) {
+  // Compared as JSON: `value("format", "")` throws on a number (fuzz finding F9, as F4 was).
+  if (!doc.is_object() || !doc.contains("format") || doc["format"] != Json(kEstimateFormat)) {
     throw InputError(where + ": field 'format' is not '" + kEstimateFormat + "'");
   }
   auto inventory = doc.find("inventory");
