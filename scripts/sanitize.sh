@@ -22,6 +22,8 @@ case "$mode" in
     flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
     default_targets=()  # everything
     export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1"
+    # Mesa's OSMesa leaks its context state at exit: every render would exit 1 without this.
+    export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0"
     export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
     ;;
   tsan)

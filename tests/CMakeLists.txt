@@ -12,8 +12,12 @@ function(yardstick_add_test name)
   # never in the printed parameter (raw bytes, addresses that change between runs).
   # Test executables live outside build/ and PREFIX/bin: they find scenes/ and models/ through
   # YARDSTICK_DATA_DIR (core/data_dir.h).
+  # SKIP_REGULAR_EXPRESSION: CMake's default ("[  SKIPPED ]") also matches a suite whose
+  # SetUpTestSuite failed (gtest then marks its tests skipped and exits 1), so a broken fixture
+  # read as "not run"; only a deliberate skip prints the marker (YARDSTICK_SKIP in test_skip.h).
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES
-    PROPERTIES TIMEOUT 600 ENVIRONMENT "YARDSTICK_DATA_DIR=${PROJECT_SOURCE_DIR}")
+    PROPERTIES TIMEOUT 600 ENVIRONMENT "YARDSTICK_DATA_DIR=${PROJECT_SOURCE_DIR}"
+               SKIP_REGULAR_EXPRESSION "yardstick-skip:")
 endfunction()
 
 set(test_dirs core generator detector estimator eval app tree realdata)

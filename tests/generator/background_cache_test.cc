@@ -21,6 +21,7 @@
 #include "generator/background_photo.h"
 #include "generator/image_header.h"
 #include "generator/png_decode.h"
+#include "tests/support/test_skip.h"
 
 namespace fs = std::filesystem;
 
@@ -178,7 +179,7 @@ TEST_F(BackgroundCacheTest, InstalledWallpapersTakeTheFastRoutesToTheSameBytes) 
     for (const fs::path& path : ListImageFiles("/usr/share/backgrounds/mate/desktop"))
       if (path.extension() == ".png" && pngs++ < 3) installed.push_back(path);
   }
-  if (installed.empty()) GTEST_SKIP() << "no Debian wallpapers installed (scripts/install-deps.sh)";
+  if (installed.empty()) YARDSTICK_SKIP() << "no Debian wallpapers installed (scripts/install-deps.sh)";
   for (const fs::path& path : installed) {
     EXPECT_TRUE(
         SameBytes(LoadBackgroundPhoto(path, kShortSide, nullptr).image, ReducedPhotoReference(path, kShortSide)))

@@ -23,6 +23,7 @@
 #include "core/image_io.h"
 #include "detector/classical_segmenter.h"
 #include "detector/front_half.h"
+#include "tests/support/test_skip.h"
 
 namespace fs = std::filesystem;
 
@@ -131,8 +132,8 @@ void ExpectFloors(const Segmenter& segmenter, const std::map<std::string, int>& 
     // of the repository and a clone without ../shared has none to read.
     std::string tried;
     for (const fs::path& candidate : RealDataCandidates()) tried += " " + candidate.string();
-    GTEST_SKIP() << "real photographs not found (tried" << tried
-                 << "); set YARDSTICK_REALDATA_DIR to the folder holding zxing-qrcode/";
+    YARDSTICK_SKIP() << "real photographs not found (tried" << tried
+                     << "); set YARDSTICK_REALDATA_DIR to the folder holding zxing-qrcode/";
   }
   const auto folders = Samples();
   ASSERT_FALSE(folders.empty()) << RealDataFolder() << " holds no folder";
