@@ -125,14 +125,15 @@ MergedSweep MergeSweepRows(std::vector<Json> rows) {
   for (const auto& [cell_key, members] : cells) {
     std::vector<double> means;
     std::vector<std::optional<World>> worlds;
+    int unrecorded = 0;  // rows of shards written before trials recorded their world
     int located = 0, codes = 0, with_covariance = 0, inside_95 = 0;
     bool counts_coverage = true;
     for (const Json* r : members) {
-      // Rows of shards written before trials recorded their world have none ("not recorded").
-      worlds.push_back(r->contains("world")
-                           ? std::optional<World>(WorldFromJson(
-                                 r->at("world"), "sweep row of trial " + r->at("trial").dump() + ": world."))
-                           : std::nullopt);
+      if (r->contains("world")) {
+        worlds.push_back(WorldFromJson(r->at("world"), "sweep row of trial " + r->at("trial").dump() + ": world."));
+      } else {
+        ++unrecorded;
+      }
       located += r->at("located").get<int>();
       codes += r->at("codes").get<int>();
       // A trial that located nothing has no error (null): it counts in located_fraction only.
@@ -165,6 +166,10 @@ MergedSweep MergeSweepRows(std::vector<Json> rows) {
                  {"p95_m", Quantile(sorted, 0.95)},
                  {"ci95_m", {stats.mean - half_ci, stats.mean + half_ci}},
                  {"world", DescribeWorlds(worlds)}};
+    if (unrecorded > 0) {
+      cell["world"].push_back(std::to_string(unrecorded) +
+                              " trial(s): world not recorded (shards written before rows carried one)");
+    }
     if (means.empty()) {
       // No trial of the cell located a code: no error to average (0 would read as perfect).
       for (const char* figure : {"mean_of_mean_error_m", "sd_m", "median_m", "p5_m", "p95_m", "ci95_m"})
@@ -215,12 +220,13 @@ std::string SweepWorldLines(const Json& summary) {
   std::map<int, std::string> by_cell;  // one line per cell: every setting of a cell shares its world
   std::set<std::string> distinct;
   for (const Json& cell : summary.at("cells")) {
-    if (!cell.contains("world")) continue;
+    if (!cell.contains("world") || cell["world"].empty()) continue;
     std::string text;
     for (const Json& line : cell["world"]) text += (text.empty() ? "" : "; ") + line.get<std::string>();
     by_cell.emplace(cell["cell"].get<int>(), text);
     distinct.insert(text);
   }
+  if (distinct.empty()) return "";
   if (distinct.size() == 1) return "world: " + *distinct.begin() + "\n";
   std::string lines;
   for (const auto& [cell, text] : by_cell) lines += StringPrintf("world of cell %d: %s\n", cell, text.c_str());

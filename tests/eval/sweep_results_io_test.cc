@@ -137,8 +137,10 @@ TEST(SweepSummaryTableTest, ARowPerCellWithLongParamsWhole) {
   const Json& cells = merged.summary.at("cells");
   ASSERT_EQ(cells.size(), 4u);
   const std::vector<std::string> lines = Lines(SweepSummaryTable(merged.summary));
-  ASSERT_EQ(lines.size(), 1 + cells.size());
+  ASSERT_EQ(lines.size(), 2 + cells.size());  // heading, a row per cell, the world
   EXPECT_EQ(lines[0].rfind("cell", 0), 0u);
+  // These rows carry no world (shards from before rows recorded one): the table says so.
+  EXPECT_EQ(lines.back(), "world: 2 trial(s): world not recorded (shards written before rows carried one)");
   for (const char* heading : {"params", "method", "keypoints", "pnp", "trials", "located", "mean (m)", "95% CI (m)"}) {
     EXPECT_NE(lines[0].find(heading), std::string::npos) << heading;
   }
