@@ -143,7 +143,7 @@ Scene ParseSceneYaml(const std::string& text, const fs::path& source, std::optio
     // A code given its own bend (markers[].bend_deg, as a resolved scene writes it) keeps it.
     const bool listed = i >= ground_codes.size() && i < ground_codes.size() + markers.size();
     const bool own_bend = listed && markers[i - ground_codes.size()]["bend_deg"].IsDefined();
-    bends_given = bends_given || own_bend;
+    bends_given = bends_given || (own_bend && m.bend_deg > 0.0);
     if (code_sheets.enabled() && !own_bend) m.bend_deg = scene_yaml::DrawCodeBendDeg(code_sheets, scene.seed, i);
     if (!ids.emplace(m.id, i).second) top.Fail(marker_nodes[i], "id", "'" + m.id + "'", "marker ids must be unique");
     if (!payloads.emplace(m.payload, i).second)
