@@ -49,7 +49,11 @@ start=$(date +%s)
 if [ ${#targets[@]} -eq 0 ]; then
   cmake --build "$folder" -j "$jobs"
   built=$(date +%s)
-  ctest --test-dir "$folder" -j "$jobs" --output-on-failure
+  # gcc 12 writes each source file's path as given on the compile line (absolute, from Ninja) into
+  # UBSan's location data, and -ffile-prefix-map does not reach it: the installed sanitizer binary
+  # holds the source path by construction. That property is the release build's (CI checks it).
+  ctest --test-dir "$folder" -j "$jobs" --output-on-failure \
+    --exclude-regex '^InstallCliTest\.BinaryCarriesNoSourcePath$'
 else
   cmake --build "$folder" -j "$jobs" --target "${targets[@]}"
   built=$(date +%s)
