@@ -8,22 +8,73 @@
 
 namespace yardstick {
 
-QrSymbol EncodeQrSymbol(const std::string& payload) {
+namespace {
+
+QRecLevel ToQrencode(QrEcLevel level) {
+  switch (level) {
+    case QrEcLevel::kL:
+      return QR_ECLEVEL_L;
+    case QrEcLevel::kM:
+      return QR_ECLEVEL_M;
+    case QrEcLevel::kQ:
+      return QR_ECLEVEL_Q;
+    case QrEcLevel::kH:
+      return QR_ECLEVEL_H;
+  }
+  return QR_ECLEVEL_H;
+}
+
+}  // namespace
+
+const char* QrEcLevelName(QrEcLevel level) {
+  switch (level) {
+    case QrEcLevel::kL:
+      return "L";
+    case QrEcLevel::kM:
+      return "M";
+    case QrEcLevel::kQ:
+      return "Q";
+    case QrEcLevel::kH:
+      return "H";
+  }
+  return "?";
+}
+
+std::optional<QrEcLevel> ParseQrEcLevel(std::string_view name) {
+  if (name == "L" || name == "l") return QrEcLevel::kL;
+  if (name == "M" || name == "m") return QrEcLevel::kM;
+  if (name == "Q" || name == "q") return QrEcLevel::kQ;
+  if (name == "H" || name == "h") return QrEcLevel::kH;
+  return std::nullopt;
+}
+
+std::string QrSpec::Name() const { return std::to_string(version) + "-" + QrEcLevelName(ec_level); }
+
+void QrSpec::Check() const {
+  if (version < kQrMinVersion || version > kQrMaxVersion) {
+    throw InputError("QR version " + std::to_string(version) + " is outside 1-40");
+  }
+}
+
+QrSymbol EncodeQrSymbol(const std::string& payload, const QrSpec& spec) {
+  spec.Check();
   if (payload.empty()) throw InputError("QR payload is empty");
   // QR_MODE_8 is only the hint for characters outside the alphanumeric set; libqrencode still
   // picks alphanumeric mode for our payloads. Case-sensitive so lower case is never upcased.
+  // libqrencode takes the version as a minimum and bumps it when the payload needs more.
   std::unique_ptr<QRcode, decltype(&QRcode_free)> code(
-      QRcode_encodeString(payload.c_str(), kQrVersion, QR_ECLEVEL_H, QR_MODE_8, 1), &QRcode_free);
-  if (!code) {
-    throw InputError("QR payload '" + payload + "' cannot be encoded at version 3-H (" +
-                     std::to_string(payload.size()) + " characters; at most 35 alphanumeric fit)");
-  }
-  if (code->version != kQrVersion || code->width != kQrModules) {
-    throw InputError("QR payload '" + payload + "' does not fit version 3-H (it needs version " +
-                     std::to_string(code->version) + "; at most 35 alphanumeric characters fit)");
+      QRcode_encodeString(payload.c_str(), spec.version, ToQrencode(spec.ec_level), QR_MODE_8, 1), &QRcode_free);
+  const std::string what =
+      "QR payload '" + payload + "' (" + std::to_string(payload.size()) + " characters) does not fit version ";
+  if (!code)
+    throw InputError(what + spec.Name() + " (nor any larger version at level " + QrEcLevelName(spec.ec_level) + ")");
+  if (code->version != spec.version || code->width != spec.modules()) {
+    throw InputError(what + spec.Name() + " (it needs version " + std::to_string(code->version) + " at level " +
+                     QrEcLevelName(spec.ec_level) + ")");
   }
   QrSymbol symbol;
   symbol.payload = payload;
+  symbol.spec = spec;
   symbol.modules = code->width;
   symbol.dark.resize(static_cast<size_t>(code->width) * code->width);
   for (size_t i = 0; i < symbol.dark.size(); ++i) symbol.dark[i] = code->data[i] & 1;
