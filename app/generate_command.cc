@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <memory>
+#include <numeric>
 
 #include "app/command.h"
 #include "core/error.h"
@@ -15,7 +16,7 @@ namespace {
 struct GenerateFlags {
   DatasetOptions options;
   int count = 0;
-  std::string split, codes_per_image = "2-5", out, backgrounds, payloads;
+  std::string split, codes_per_image = "2-5", out, backgrounds, payloads, versions = "3", ec_levels = "H";
   CLI::Option* count_option = nullptr;
 };
 
@@ -33,13 +34,11 @@ int RunGenerate(GenerateFlags& flags) {
   const auto [lo, hi] = ParseCodesPerImage("--codes-per-image", flags.codes_per_image);
   options.generator.codes_min = lo;
   options.generator.codes_max = hi;
+  options.generator.specs = ParseQrSpecs("--versions", flags.versions, "--ec-levels", flags.ec_levels);
   CheckOutputsApart({{"--out", flags.out}}, {{"--backgrounds", flags.backgrounds}, {"--payloads", flags.payloads}});
   const DatasetSummary summary = GenerateDataset(options);
-  int images = 0, codes = 0;
-  for (int i = 0; i < 3; ++i) {
-    images += summary.images[i];
-    codes += summary.codes[i];
-  }
+  const int images = std::accumulate(summary.images.begin(), summary.images.end(), 0);
+  const int codes = std::accumulate(summary.codes.begin(), summary.codes.end(), 0);
   std::printf("wrote %d images (train %d, val %d, test %d) with %d codes to %s in %.1f s (%.1f images/s)\n", images,
               summary.images[0], summary.images[1], summary.images[2], codes, options.out.string().c_str(),
               summary.seconds, images / std::max(1e-9, summary.seconds));
@@ -52,12 +51,12 @@ void RegisterGenerateCommand(CLI::App& app, CommandAction& action) {
   auto flags = std::make_shared<GenerateFlags>();
   CLI::App* cmd = app.add_subcommand(
       "generate",
-      "Make a segmentation training set: warped version 3-H QR codes composited onto backgrounds, with masks "
+      "Make a segmentation training set: warped QR codes (version 3-H by default) composited onto backgrounds, with "
+      "masks "
       "and COCO annotations (DIR/<split>/{images,masks}/NNNNNN.png, annotations.json, manifest.json).");
   GeneratorOptions& g = flags->options.generator;
   cmd->add_option("--out", flags->out, "Output folder (created; refused if it exists and is not empty)")->required();
-  auto* count = cmd->add_option("--count", flags->count, "Total images, split 4:1:1 into train/val/test");
-  flags->count_option = count;
+  auto* count = flags->count_option = cmd->add_option("--count", flags->count, "Total images, split 4:1:1");
   auto* split =
       cmd->add_option("--split", flags->split, "Images per split as TRAIN,VAL,TEST")->default_str("4000,1000,1000");
   count->excludes(split);
@@ -69,10 +68,13 @@ void RegisterGenerateCommand(CLI::App& app, CommandAction& action) {
                   "Folder of background images (any depth; a Places365 folder works). Default: Debian's "
                   "wallpaper photos, or procedural textures if none are installed");
   cmd->add_option("--payloads", flags->payloads,
-                  "Text file of payloads to encode, one per line (each must fit version 3-H). Default: random "
-                  "payloads of the YS1 schema");
+                  "Text file of payloads to encode, one per line (each must fit every version and level). "
+                  "Default: random payloads of the YS1 schema that fit each code");
+  cmd->add_option("--versions", flags->versions, "QR versions drawn per code: N, A-B or a list (1-40)")
+      ->default_str("3");
+  cmd->add_option("--ec-levels", flags->ec_levels, "EC levels drawn per code: any of L,M,Q,H")->default_str("H");
   cmd->add_option("--codes-per-image", flags->codes_per_image, "Codes per image, N or MIN-MAX")->default_str("2-5");
-  cmd->add_option("--min-side", g.min_side_px, "Smallest symbol side in pixels (quiet zone excluded)")
+  cmd->add_option("--min-side", g.min_side_px, "Smallest version 3 side in pixels (others: same module size)")
       ->default_val(58.0);
   cmd->add_option("--max-side-fraction", g.max_side_fraction, "Largest symbol side as a fraction of --size")
       ->default_val(0.35);

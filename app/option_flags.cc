@@ -10,6 +10,7 @@ constexpr FieldFlag kFieldFlags[] = {
     {"generate", "codes_min", "--codes-per-image (minimum)"},
     {"generate", "codes_max", "--codes-per-image (maximum)"},
     {"generate", "min_side_px", "--min-side"},
+    {"generate", "specs", "--versions / --ec-levels"},
     {"generate", "max_side_fraction", "--max-side-fraction"},
     {"generate", "hard_negative_rate", "--hard-negatives"},
     {"generate", "occlusion_rate", "--occlusion"},

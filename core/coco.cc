@@ -1,6 +1,7 @@
 #include "core/coco.h"
 
 #include <algorithm>
+#include <optional>
 #include <unordered_map>
 
 #include "core/error.h"
@@ -52,8 +53,8 @@ Json MakeCocoAnnotations(const std::vector<CocoImage>& images, const std::string
                          {"bbox", {x0, y0, x1 - x0, y1 - y0}},
                          {"iscrowd", 0},
                          {"payload", code.payload},
-                         {"version", kQrVersion},
-                         {"ec_level", "H"},
+                         {"version", code.spec.version},
+                         {"ec_level", QrEcLevelName(code.spec.ec_level)},
                          {"corners", corners}};
       if (code.occluded) annotation["occluded"] = true;
       annotation_list.push_back(std::move(annotation));
@@ -93,6 +94,18 @@ std::vector<CocoImage> CocoImagesFromJson(const Json& coco, const std::string& f
     code.payload = StringField(annotation, "payload", prefix);
     const std::array<Eigen::Vector2d, 4> corners = PointsField<2>(annotation, "corners", prefix);
     for (size_t k = 0; k < 4; ++k) code.corners[k] = cv::Point2d(corners[k].x(), corners[k].y());
+    // Files from before the version was drawn per code hold 3 and "H" here; older ones nothing.
+    if (annotation.contains("version"))
+      code.spec.version = static_cast<int>(IntegerField(annotation, "version", prefix));
+    if (code.spec.version < kQrMinVersion || code.spec.version > kQrMaxVersion)
+      ThrowWrongValue(prefix + "version", code.spec.version, "a QR version in 1-40");
+    if (annotation.contains("ec_level")) {
+      const std::string level = StringField(annotation, "ec_level", prefix);
+      const std::optional<QrEcLevel> parsed = ParseQrEcLevel(level);
+      if (!parsed || level.size() != 1 || level[0] != QrEcLevelName(*parsed)[0])
+        ThrowWrongValue(prefix + "ec_level", level, "one of L, M, Q, H");
+      code.spec.ec_level = *parsed;
+    }
     if (annotation.contains("occluded")) code.occluded = BoolField(annotation, "occluded", prefix);
     result[it->second].codes.push_back(std::move(code));
   }

@@ -11,12 +11,14 @@
 #include <opencv2/core/types.hpp>
 
 #include "core/json_io.h"
+#include "core/qr_symbol.h"
 
 namespace yardstick {
 
 // One code in one image.
 struct CocoCode {
   std::string payload;
+  QrSpec spec;                         // version and level it was printed at
   std::array<cv::Point2d, 4> corners;  // symbol corners TL, TR, BR, BL (quiet zone excluded), image pixels
   bool occluded = false;               // an occluder covers part of it (and is cut from the mask)
 };

@@ -2,7 +2,9 @@
 
 #include <qrencode.h>
 
+#include <array>
 #include <memory>
+#include <mutex>
 
 #include "core/error.h"
 
@@ -54,6 +56,31 @@ void QrSpec::Check() const {
   if (version < kQrMinVersion || version > kQrMaxVersion) {
     throw InputError("QR version " + std::to_string(version) + " is outside 1-40");
   }
+}
+
+int QrAlphanumericCapacity(const QrSpec& spec) {
+  spec.Check();
+  static std::mutex mutex;
+  static std::array<int, 4 * kQrMaxVersion> known{};  // 0 = not yet measured
+  const size_t slot = static_cast<size_t>(spec.version - 1) * 4 + static_cast<size_t>(spec.ec_level);
+  std::lock_guard lock(mutex);
+  if (known[slot] == 0) {
+    // The longest run of 'A' libqrencode fits without bumping the version (at most 4296).
+    const auto fits = [&](int length) {
+      std::unique_ptr<QRcode, decltype(&QRcode_free)> code(
+          QRcode_encodeString(std::string(static_cast<size_t>(length), 'A').c_str(), spec.version,
+                              ToQrencode(spec.ec_level), QR_MODE_8, 1),
+          &QRcode_free);
+      return code && code->version == spec.version;
+    };
+    int lo = 1, hi = 4297;  // fits(lo); !fits(hi)
+    while (hi - lo > 1) {
+      const int mid = (lo + hi) / 2;
+      (fits(mid) ? lo : hi) = mid;
+    }
+    known[slot] = lo;
+  }
+  return known[slot];
 }
 
 QrSymbol EncodeQrSymbol(const std::string& payload, const QrSpec& spec) {

@@ -48,6 +48,10 @@ struct QrSymbol {
   bool IsDark(int col, int row) const { return dark[static_cast<size_t>(row) * modules + col] != 0; }
 };
 
+// How many characters of QR's alphanumeric set (0-9, A-Z, space, $%*+-./:) `spec` holds: 35 at
+// the paper's 3-H, 10 at 1-H, 4296 at 40-L.
+int QrAlphanumericCapacity(const QrSpec& spec);
+
 // Encodes at exactly `spec`'s version and level, or throws InputError naming the payload, its
 // length and the spec: the version is never bumped, because the printed side and the marker
 // geometry are chosen for the version's module count.

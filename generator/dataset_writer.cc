@@ -15,6 +15,7 @@
 #include "core/json_io.h"
 #include "core/parallel_for.h"
 #include "core/progress.h"
+#include "core/qr_symbol.h"
 #include "core/rng.h"
 #include "generator/background_library.h"
 #include "generator/payload_sampler.h"
@@ -37,6 +38,20 @@ void WriteBytes(const fs::path& path, const std::vector<uint8_t>& bytes) {
   if (!out) throw InputError("cannot write '" + path.string() + "' (disk full?)");
 }
 
+// The symbols the set draws from: the paper's single 3-H as before, else every spec by name.
+Json QrManifest(const std::vector<QrSpec>& specs) {
+  Json qr = {{"quiet_zone_modules", kQuietZoneModules}};
+  if (specs.size() == 1) {
+    qr["version"] = specs[0].version;
+    qr["ec_level"] = QrEcLevelName(specs[0].ec_level);
+    qr["modules"] = specs[0].modules();
+  } else {
+    qr["specs"] = Json::array();
+    for (const QrSpec& spec : specs) qr["specs"].push_back(spec.Name());
+  }
+  return qr;
+}
+
 Json OptionsJson(const DatasetOptions& options, const std::string& backgrounds) {
   const GeneratorOptions& g = options.generator;
   return {{"seed", options.seed},
@@ -54,7 +69,7 @@ Json OptionsJson(const DatasetOptions& options, const std::string& backgrounds) 
           {"photometric_strength", g.photometric_strength},
           {"backgrounds", backgrounds},
           {"payloads", options.payloads.empty() ? std::string("random (schema YS1)") : options.payloads.string()},
-          {"qr", {{"version", 3}, {"ec_level", "H"}, {"modules", 29}, {"quiet_zone_modules", 4}}}};
+          {"qr", QrManifest(g.specs)}};
 }
 
 }  // namespace
@@ -68,8 +83,9 @@ DatasetSummary GenerateDataset(const DatasetOptions& options) {
   // The built-in library lives for the process: count this run's photos as differences.
   const int decoded_before = backgrounds->photos_decoded();
   const int from_cache_before = backgrounds->photos_from_cache();
-  const std::vector<std::string> payloads =
-      options.payloads.empty() ? std::vector<std::string>() : ReadPayloadFile(options.payloads);
+  const std::vector<std::string> payloads = options.payloads.empty()
+                                                ? std::vector<std::string>()
+                                                : ReadPayloadFile(options.payloads, options.generator.specs);
 
   const auto start = std::chrono::steady_clock::now();
   StagedDirectory staged(options.out, options.overwrite);

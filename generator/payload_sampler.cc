@@ -1,5 +1,6 @@
 #include "generator/payload_sampler.h"
 
+#include <algorithm>
 #include <fstream>
 
 #include "core/error.h"
@@ -21,7 +22,13 @@ std::string RandomString(Rng& rng, const char* alphabet, int alphabet_size, int 
 
 }  // namespace
 
-std::string SampleTrainingPayload(Rng& rng) {
+std::string SampleTrainingPayload(Rng& rng, int max_length) {
+  if (max_length < kMaxPayloadLength) {
+    InventoryPayload inventory;
+    const int longest = std::clamp(max_length - 6, 1, kMaxItemLength);  // "YS1:I:" is 6
+    inventory.item = RandomString(rng, kItemAlphabet, 44, static_cast<int>(rng.UniformInt(1, longest)));
+    return FormatInventoryPayload(inventory);
+  }
   if (rng.Bernoulli(0.2)) {
     while (true) {
       GroundPayload g;
@@ -50,7 +57,7 @@ std::string SampleTrainingPayload(Rng& rng) {
   return FormatInventoryPayload(inventory);
 }
 
-std::vector<std::string> ReadPayloadFile(const std::filesystem::path& path) {
+std::vector<std::string> ReadPayloadFile(const std::filesystem::path& path, const std::vector<QrSpec>& specs) {
   std::ifstream in(path);
   if (!in) throw InputError("--payloads: cannot read '" + path.string() + "'");
   std::vector<std::string> payloads;
@@ -61,7 +68,7 @@ std::vector<std::string> ReadPayloadFile(const std::filesystem::path& path) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
     try {
-      EncodeQrSymbol(line);
+      for (const QrSpec& spec : specs) EncodeQrSymbol(line, spec);
     } catch (const InputError& e) {
       throw InputError("--payloads '" + path.string() + "' line " + std::to_string(line_number) + ": " + e.what());
     }

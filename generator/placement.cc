@@ -16,8 +16,8 @@ double Cross(const cv::Point2d& a, const cv::Point2d& b, const cv::Point2d& c) {
   return (b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x);
 }
 
-cv::Matx33d HomographyFromSheet(const Quad& symbol_corners) {
-  const double n = kQrModules;
+cv::Matx33d HomographyFromSheet(const Quad& symbol_corners, int modules) {
+  const double n = modules;
   const std::vector<cv::Point2f> sheet = {{0.f, 0.f}, {float(n), 0.f}, {float(n), float(n)}, {0.f, float(n)}};
   std::vector<cv::Point2f> image;
   for (const auto& p : symbol_corners) image.emplace_back(static_cast<float>(p.x), static_cast<float>(p.y));
@@ -59,8 +59,9 @@ bool QuadsOverlap(const Quad& a, const Quad& b) {
   return cv::intersectConvexConvex(pa, pb, inter, true) > 0.0f;
 }
 
-CodePlacement SampleCodePlacement(Rng& rng, const GeneratorOptions& options, double max_side_px) {
-  const double min_side = options.min_side_px;
+CodePlacement SampleCodePlacement(Rng& rng, const GeneratorOptions& options, double max_side_px, const QrSpec& spec) {
+  const double min_side = options.MinSidePx(spec);
+  const int modules = spec.modules();
   const double max_side = std::max(min_side, max_side_px);
   while (true) {
     const double side = std::exp(rng.Uniform(std::log(min_side), std::log(max_side)));
@@ -86,16 +87,17 @@ CodePlacement SampleCodePlacement(Rng& rng, const GeneratorOptions& options, dou
     for (int i = 0; i < 4; ++i) shortest = std::min(shortest, cv::norm(corners[(i + 1) % 4] - corners[i]));
     if (shortest < min_side) continue;
     // Centre so that the quiet zone fits, then check it really does after perspective.
-    const double margin = side * (0.5 + double(kQuietZoneModules) / kQrModules) * 1.5;
+    const double margin = side * (0.5 + double(kQuietZoneModules) / modules) * 1.5;
     const double size = options.image_size;
     if (size - 2.0 * margin <= 2.0) continue;
     const cv::Point2d centre(rng.Uniform(margin, size - margin), rng.Uniform(margin, size - margin));
     CodePlacement placement;
+    placement.spec = spec;
     placement.side_px = side;
     for (int i = 0; i < 4; ++i) placement.symbol_corners[i] = corners[i] + centre;
-    placement.image_from_sheet = HomographyFromSheet(placement.symbol_corners);
+    placement.image_from_sheet = HomographyFromSheet(placement.symbol_corners, modules);
     const double lo = -kQuietZoneModules;
-    const double hi = kQrModules + kQuietZoneModules;
+    const double hi = modules + kQuietZoneModules;
     const Quad outer_sheet = {cv::Point2d(lo, lo), cv::Point2d(hi, lo), cv::Point2d(hi, hi), cv::Point2d(lo, hi)};
     for (int i = 0; i < 4; ++i)
       placement.outer_corners[i] = ApplyHomography(placement.image_from_sheet, outer_sheet[i]);
@@ -114,7 +116,11 @@ std::vector<CodePlacement> SampleLayout(Rng& rng, const GeneratorOptions& option
     while (static_cast<int>(layout.size()) < target && failures < 400) {
       // Shrink the side range as the image fills, so crowded layouts still finish.
       const double shrink = std::pow(0.85, failures / 40);
-      CodePlacement candidate = SampleCodePlacement(rng, options, max_side * shrink);
+      const QrSpec& spec =
+          options.specs.size() == 1
+              ? options.specs.front()
+              : options.specs[static_cast<size_t>(rng.UniformInt(0, static_cast<int64_t>(options.specs.size()) - 1))];
+      CodePlacement candidate = SampleCodePlacement(rng, options, max_side * shrink, spec);
       bool overlaps = false;
       for (const auto& placed : layout) {
         if (QuadsOverlap(placed.outer_corners, candidate.outer_corners)) {

@@ -40,7 +40,8 @@ cv::Mat CodePatch(const QrSymbol& symbol, int ppm) {
   const cv::Mat tone = RasterizeQrSymbol(symbol, ppm, kQuietZoneModules);
   const cv::Mat footprint(tone.size(), CV_8UC1, cv::Scalar(255));
   cv::Mat inner(tone.size(), CV_8UC1, cv::Scalar(0));
-  inner(cv::Rect(kQuietZoneModules * ppm, kQuietZoneModules * ppm, kQrModules * ppm, kQrModules * ppm)).setTo(255);
+  inner(cv::Rect(kQuietZoneModules * ppm, kQuietZoneModules * ppm, symbol.modules * ppm, symbol.modules * ppm))
+      .setTo(255);
   cv::Mat patch;
   cv::merge(std::vector<cv::Mat>{tone, footprint, inner}, patch);
   return patch;
@@ -103,20 +104,21 @@ TrainingSample GenerateTrainingSample(Rng& rng, const GeneratorOptions& options,
   for (const CodePlacement& placement : layout) {
     CodeAnnotation annotation;
     annotation.corners = placement.symbol_corners;
+    annotation.spec = placement.spec;
     QrSymbol symbol;
     {
       StageTimer timer(times ? &times->encode_symbol_ms : nullptr);
       annotation.payload =
           payloads && !payloads->empty()
               ? (*payloads)[static_cast<size_t>(rng.UniformInt(0, static_cast<int64_t>(payloads->size()) - 1))]
-              : SampleTrainingPayload(rng);
-      symbol = EncodeQrSymbol(annotation.payload);
+              : SampleTrainingPayload(rng, std::min(kMaxPayloadLength, QrAlphanumericCapacity(placement.spec)));
+      symbol = EncodeQrSymbol(annotation.payload, placement.spec);
     }
     WarpedPatch warped;
     {
       StageTimer timer(times ? &times->warp_ms : nullptr);
       // Enough patch pixels per module that the supersampled warp never magnifies much.
-      const double image_ppm = placement.side_px / kQrModules;
+      const double image_ppm = placement.side_px / placement.spec.modules();
       const int supersample = image_ppm < kSupersampleBelowPixelsPerModule ? 2 : 1;
       const double output_ppm = supersample * image_ppm * 1.3;
       const int ppm = std::clamp(static_cast<int>(std::ceil(output_ppm)), 2, 24);
@@ -146,7 +148,7 @@ TrainingSample GenerateTrainingSample(Rng& rng, const GeneratorOptions& options,
   for (const CodeAnnotation& code : sample.codes) {
     for (int i = 0; i < 4; ++i) {
       smallest_module_px =
-          std::min(smallest_module_px, cv::norm(code.corners[(i + 1) % 4] - code.corners[i]) / kQrModules);
+          std::min(smallest_module_px, cv::norm(code.corners[(i + 1) % 4] - code.corners[i]) / code.spec.modules());
     }
   }
   StageTimer timer(times ? &times->photometric_ms : nullptr);

@@ -80,8 +80,26 @@ TEST(CocoTest, WhatIsWrittenReadsBackExactly) {
       EXPECT_EQ(read[i].codes[k].payload, written[i].codes[k].payload);
       EXPECT_EQ(read[i].codes[k].corners, written[i].codes[k].corners);
       EXPECT_EQ(read[i].codes[k].occluded, written[i].codes[k].occluded);
+      EXPECT_EQ(read[i].codes[k].spec, written[i].codes[k].spec);
     }
   }
+}
+
+TEST(CocoTest, EachCodeKeepsItsVersionAndLevel) {
+  std::vector<CocoImage> images = TwoImages();
+  images[0].codes[1].spec = QrSpec{7, QrEcLevel::kL};
+  const Json coco = MakeCocoAnnotations(images, "test");
+  EXPECT_EQ(coco["annotations"][0]["version"], 3);
+  EXPECT_EQ(coco["annotations"][1]["version"], 7);
+  EXPECT_EQ(coco["annotations"][1]["ec_level"], "L");
+  const std::vector<CocoImage> read = CocoImagesFromJson(coco, "a.json");
+  EXPECT_EQ(read[0].codes[1].spec, (QrSpec{7, QrEcLevel::kL}));
+  EXPECT_EQ(read[0].codes[0].spec, QrSpec{});
+  // A file without the two fields (written before them) reads as the paper's 3-H.
+  Json old = coco;
+  old["annotations"][1].erase("version");
+  old["annotations"][1].erase("ec_level");
+  EXPECT_EQ(CocoImagesFromJson(old, "a.json")[0].codes[1].spec, QrSpec{});
 }
 
 // Annotations attach to their image by image_id, wherever they stand in the list.
@@ -120,6 +138,9 @@ TEST(CocoTest, MalformedInputNamesFileFieldAndValue) {
        },
        "annotations[0].corners[3] = [1,\"y\"]: expected [x, y] of finite numbers"},
       {[](Json& j) { j["annotations"][1]["occluded"] = "yes"; }, "annotations[1].occluded = \"yes\": expected true"},
+      {[](Json& j) { j["annotations"][0]["version"] = 41; },
+       "annotations[0].version = 41: expected a QR version in 1-40"},
+      {[](Json& j) { j["annotations"][2]["ec_level"] = "h"; }, "annotations[2].ec_level = \"h\": expected one of L, M"},
   };
   for (const Case& c : cases) {
     Json coco = MakeCocoAnnotations(TwoImages(), "test");

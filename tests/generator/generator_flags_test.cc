@@ -5,6 +5,7 @@
 #include <array>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "core/error.h"
 #include "generator/generator_options.h"
@@ -72,6 +73,32 @@ TEST(SplitCountsTest, BeyondIntRangeIsAnInputErrorNotOutOfRange) {
     const std::string message = ErrorOf(ParseSplitCounts, "--split", text);
     EXPECT_NE(message.find("--split"), std::string::npos) << message;
     EXPECT_NE(message.find(text), std::string::npos) << message;
+  }
+}
+
+TEST(QrSpecsTest, EveryVersionAtEveryLevelInOrder) {
+  EXPECT_EQ(ParseQrSpecs("--versions", "3", "--ec-levels", "H"), (std::vector<QrSpec>{QrSpec{}}));
+  const std::vector<QrSpec> specs = ParseQrSpecs("--versions", "1-2, 6,2", "--ec-levels", "l, H");
+  const std::vector<QrSpec> expected = {{1, QrEcLevel::kL}, {1, QrEcLevel::kH}, {2, QrEcLevel::kL},
+                                        {2, QrEcLevel::kH}, {6, QrEcLevel::kL}, {6, QrEcLevel::kH}};
+  EXPECT_EQ(specs, expected);
+  EXPECT_EQ(ParseQrSpecs("--versions", "1-40", "--ec-levels", "L,M,Q,H").size(), 160u);
+}
+
+TEST(QrSpecsTest, MalformedOrOutOfRangeIsAnInputErrorNamingFlagAndValue) {
+  const auto versions = [](const std::string& flag, const std::string& text) {
+    ParseQrSpecs(flag, text, "--ec-levels", "H");
+  };
+  for (const std::string text : {"0", "41", "3-1", "x", "", "2,,4", "99999999999", "-3"}) {
+    const std::string message = ErrorOf(versions, "--versions", text);
+    EXPECT_NE(message.find("--versions = '" + text + "'"), std::string::npos) << message;
+  }
+  const auto levels = [](const std::string& flag, const std::string& text) {
+    ParseQrSpecs("--versions", "3", flag, text);
+  };
+  for (const std::string text : {"X", "", "HH", "L,"}) {
+    const std::string message = ErrorOf(levels, "--ec-levels", text);
+    EXPECT_NE(message.find("--ec-levels = '" + text + "'"), std::string::npos) << message;
   }
 }
 

@@ -55,6 +55,22 @@ TEST(GeneratorOptionsTest, ImageTooSmallForTheCodesIsRefused) {
   EXPECT_EQ(CheckMessage(o), "");
 }
 
+TEST(GeneratorOptionsTest, VersionsTheImageCannotHoldAreRefusedNamingTheSpec) {
+  GeneratorOptions o;
+  o.specs = {};
+  EXPECT_EQ(BadField(o), "specs");
+  o.specs = {QrSpec{41, QrEcLevel::kH}};
+  EXPECT_EQ(BadField(o), "specs");
+  // 40-H at version 3's 2 px per module is 354 px, above 0.35 x 640 = 224 px.
+  o.specs = {QrSpec{3, QrEcLevel::kH}, QrSpec{40, QrEcLevel::kH}};
+  EXPECT_EQ(BadField(o), "specs");
+  EXPECT_NE(CheckMessage(o).find("40-H"), std::string::npos) << CheckMessage(o);
+  o.image_size = 1100;  // 385 px codes at most; two 40-H codes with quiet zones fit
+  o.codes_max = 2;
+  EXPECT_EQ(CheckMessage(o), "");
+  EXPECT_DOUBLE_EQ(o.MinSidePx(QrSpec{10, QrEcLevel::kL}), 58.0 * 57 / 29);
+}
+
 TEST(GeneratorOptionsTest, SplitCountsAreFourOneOne) {
   EXPECT_EQ(SplitCountsFor(6000), (std::array<int, 3>{4000, 1000, 1000}));
   EXPECT_EQ(SplitCountsFor(200), (std::array<int, 3>{133, 33, 34}));

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <set>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -12,6 +13,7 @@
 #include "core/image_io.h"
 #include "core/qr_decode.h"
 #include "core/qr_rectify.h"
+#include "core/qr_symbol.h"
 #include "core/rng.h"
 #include "generator/background_library.h"
 #include "generator/generator_options.h"
@@ -98,6 +100,41 @@ TEST(TrainingSampleTest, CodesDecodeAndMasksMatchPolygons) {
   }
   EXPECT_GE(decoded_ok, codes - 1) << decoded_ok << " of " << codes << " decoded";
   EXPECT_GE(worst_iou, 0.95);
+}
+
+// With several versions and levels each code is printed at the pair it is annotated with: it
+// decodes to its payload at that level and module count, and its sides keep the module size.
+TEST(TrainingSampleTest, EachCodeIsPrintedAtItsAnnotatedVersionAndLevel) {
+  const auto backgrounds = TestBackgrounds();
+  GeneratorOptions options;
+  options.specs = ParseQrSpecs("--versions", "1,2,6,10", "--ec-levels", "L,M,Q,H");
+  int codes = 0, decoded_ok = 0;
+  std::set<int> versions;
+  std::set<QrEcLevel> levels;
+  for (int i = 0; i < 16; ++i) {
+    Rng rng = MakeItemRng(12, "test", static_cast<uint64_t>(i));
+    const TrainingSample sample = GenerateTrainingSample(rng, options, *backgrounds);
+    for (const CodeAnnotation& code : sample.codes) {
+      ++codes;
+      versions.insert(code.spec.version);
+      levels.insert(code.spec.ec_level);
+      EXPECT_LE(static_cast<int>(code.payload.size()), QrAlphanumericCapacity(code.spec)) << code.payload;
+      for (int k = 0; k < 4; ++k) {
+        EXPECT_GE(cv::norm(code.corners[(k + 1) % 4] - code.corners[k]), options.MinSidePx(code.spec) - 1e-6);
+      }
+      std::array<Eigen::Vector2d, 4> corners;
+      for (int k = 0; k < 4; ++k) corners[k] = Eigen::Vector2d(code.corners[k].x, code.corners[k].y);
+      const std::vector<DecodedQr> decoded = DecodeQrCodes(RectifySymbol(sample.image, corners, 12));
+      if (decoded.size() == 1 && decoded[0].text == code.payload &&
+          decoded[0].ec_level == QrEcLevelName(code.spec.ec_level) &&
+          (decoded[0].modules == 0 || decoded[0].modules == code.spec.modules())) {
+        ++decoded_ok;
+      }
+    }
+  }
+  EXPECT_GE(decoded_ok, codes - 1) << decoded_ok << " of " << codes << " decoded";
+  EXPECT_EQ(versions, (std::set<int>{1, 2, 6, 10}));
+  EXPECT_EQ(levels.size(), 4u);
 }
 
 TEST(TrainingSampleTest, OcclusionCutsTheMaskOnly) {
