@@ -26,6 +26,16 @@ QRecLevel ToQrencode(QrEcLevel level) {
   return QR_ECLEVEL_H;
 }
 
+using QrCodePtr = std::unique_ptr<QRcode, decltype(&QRcode_free)>;
+
+// QR_MODE_8 is only the hint for characters outside the alphanumeric set; libqrencode still
+// picks alphanumeric mode for our payloads. Case-sensitive so lower case is never upcased.
+// libqrencode takes the version as a minimum and bumps it when the text needs more.
+QrCodePtr Encode(const std::string& text, const QrSpec& spec) {
+  return QrCodePtr(QRcode_encodeString(text.c_str(), spec.version, ToQrencode(spec.ec_level), QR_MODE_8, 1),
+                   &QRcode_free);
+}
+
 }  // namespace
 
 const char* QrEcLevelName(QrEcLevel level) {
@@ -43,10 +53,10 @@ const char* QrEcLevelName(QrEcLevel level) {
 }
 
 std::optional<QrEcLevel> ParseQrEcLevel(std::string_view name) {
-  if (name == "L" || name == "l") return QrEcLevel::kL;
-  if (name == "M" || name == "m") return QrEcLevel::kM;
-  if (name == "Q" || name == "q") return QrEcLevel::kQ;
-  if (name == "H" || name == "h") return QrEcLevel::kH;
+  for (QrEcLevel level : {QrEcLevel::kL, QrEcLevel::kM, QrEcLevel::kQ, QrEcLevel::kH}) {
+    const char letter = QrEcLevelName(level)[0];
+    if (name.size() == 1 && (name[0] == letter || name[0] == letter - 'A' + 'a')) return level;
+  }
   return std::nullopt;
 }
 
@@ -67,10 +77,7 @@ int QrAlphanumericCapacity(const QrSpec& spec) {
   if (known[slot] == 0) {
     // The longest run of 'A' libqrencode fits without bumping the version (at most 4296).
     const auto fits = [&](int length) {
-      std::unique_ptr<QRcode, decltype(&QRcode_free)> code(
-          QRcode_encodeString(std::string(static_cast<size_t>(length), 'A').c_str(), spec.version,
-                              ToQrencode(spec.ec_level), QR_MODE_8, 1),
-          &QRcode_free);
+      const QrCodePtr code = Encode(std::string(static_cast<size_t>(length), 'A'), spec);
       return code && code->version == spec.version;
     };
     int lo = 1, hi = 4297;  // fits(lo); !fits(hi)
@@ -86,11 +93,7 @@ int QrAlphanumericCapacity(const QrSpec& spec) {
 QrSymbol EncodeQrSymbol(const std::string& payload, const QrSpec& spec) {
   spec.Check();
   if (payload.empty()) throw InputError("QR payload is empty");
-  // QR_MODE_8 is only the hint for characters outside the alphanumeric set; libqrencode still
-  // picks alphanumeric mode for our payloads. Case-sensitive so lower case is never upcased.
-  // libqrencode takes the version as a minimum and bumps it when the payload needs more.
-  std::unique_ptr<QRcode, decltype(&QRcode_free)> code(
-      QRcode_encodeString(payload.c_str(), spec.version, ToQrencode(spec.ec_level), QR_MODE_8, 1), &QRcode_free);
+  const QrCodePtr code = Encode(payload, spec);
   const std::string what =
       "QR payload '" + payload + "' (" + std::to_string(payload.size()) + " characters) does not fit version ";
   if (!code)
