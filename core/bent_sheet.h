@@ -21,21 +21,23 @@
 
 namespace yardstick {
 
-// Width of the printed sheet (symbol + both quiet zones) of a code with symbol side `side_m`.
-inline double SheetWidthM(double side_m) {
-  return side_m * static_cast<double>(kQrModulesWithQuietZone) / static_cast<double>(kQrModules);
+// Width of the printed sheet (symbol + both quiet zones) of a `modules`-module code with symbol
+// side `side_m`.
+inline double SheetWidthM(double side_m, int modules = kQrModules) {
+  return side_m * static_cast<double>(modules + 2 * kQuietZoneModules) / static_cast<double>(modules);
 }
 
 // Radius of the cylinder a sheet of `side_m` bent through `bend_deg` lies on (infinite when flat).
-inline double BendRadiusM(double side_m, double bend_deg) {
-  return SheetWidthM(side_m) / (bend_deg * std::numbers::pi / 180.0);
+inline double BendRadiusM(double side_m, double bend_deg, int modules = kQrModules) {
+  return SheetWidthM(side_m, modules) / (bend_deg * std::numbers::pi / 180.0);
 }
 
 // The point of the flat marker frame `p_flat` (x, y on the sheet, z along its normal) on the
 // bent sheet: x is arc length along the cylinder, z is measured along the bent normal.
-inline Eigen::Vector3d BendMarkerPoint(const Eigen::Vector3d& p_flat, double side_m, double bend_deg) {
+inline Eigen::Vector3d BendMarkerPoint(const Eigen::Vector3d& p_flat, double side_m, double bend_deg,
+                                       int modules = kQrModules) {
   if (bend_deg == 0.0) return p_flat;
-  const double r = BendRadiusM(side_m, bend_deg);
+  const double r = BendRadiusM(side_m, bend_deg, modules);
   const double phi = p_flat.x() / r;
   const double half_sin = std::sin(0.5 * phi);
   // r (1 - cos phi) = 2 r sin^2(phi / 2): no cancellation for large radii.
@@ -45,9 +47,9 @@ inline Eigen::Vector3d BendMarkerPoint(const Eigen::Vector3d& p_flat, double sid
 }
 
 // The bent sheet's unit normal (towards the printed face) at flat marker x = `x_flat_m`.
-inline Eigen::Vector3d BentMarkerNormal(double x_flat_m, double side_m, double bend_deg) {
+inline Eigen::Vector3d BentMarkerNormal(double x_flat_m, double side_m, double bend_deg, int modules = kQrModules) {
   if (bend_deg == 0.0) return Eigen::Vector3d::UnitZ();
-  const double phi = x_flat_m / BendRadiusM(side_m, bend_deg);
+  const double phi = x_flat_m / BendRadiusM(side_m, bend_deg, modules);
   return {-std::sin(phi), 0.0, std::cos(phi)};
 }
 

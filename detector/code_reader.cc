@@ -183,17 +183,6 @@ int CountModules(const cv::Mat& gray, const std::array<Eigen::Vector2d, 4>& corn
   return best_n;
 }
 
-// Data-zone points of an n-module symbol in sheet coordinates: the three finder centres and
-// the bottom-right alignment centre (version 2 on); version 1 has no alignment pattern, so its
-// fourth point is the symbol's bottom-right corner (n, n), taken from the quad, not refined.
-std::array<Eigen::Vector2d, 4> DataZoneInSheet(int modules) {
-  if (modules == kQrModules) return yardstick::DataZoneInSheet();
-  const double n = modules;
-  const double fourth = modules == 21 ? n : n - 6.5;
-  return {Eigen::Vector2d(3.5, 3.5), Eigen::Vector2d(n - 3.5, 3.5), Eigen::Vector2d(3.5, n - 3.5),
-          Eigen::Vector2d(fourth, fourth)};
-}
-
 }  // namespace
 
 void CodeReaderOptions::Check() const { pattern_points.Check(); }
@@ -254,11 +243,7 @@ std::optional<CodeDetection> ReadCode(const cv::Mat& gray, const ImageQuad& quad
   detection.version = (modules - 17) / 4;
   detection.ec_level = decoded[0].ec_level;
   std::array<cv::Point2f, 4> image_quad, sheet_quad;
-  const double n = modules;
-  const std::array<Eigen::Vector2d, 4> sheet_corners =
-      modules == kQrModules ? QuadCornersInSheet()
-                            : std::array<Eigen::Vector2d, 4>{Eigen::Vector2d(0, 0), Eigen::Vector2d(n, 0),
-                                                             Eigen::Vector2d(n, n), Eigen::Vector2d(0, n)};
+  const std::array<Eigen::Vector2d, 4> sheet_corners = QuadCornersInSheet(modules);
   for (int i = 0; i < 4; ++i) {
     const cv::Point2d p = quad[(k + i) % 4];
     detection.quad[i] = Eigen::Vector2d(p.x, p.y);
@@ -266,6 +251,7 @@ std::optional<CodeDetection> ReadCode(const cv::Mat& gray, const ImageQuad& quad
     sheet_quad[i] = cv::Point2f(static_cast<float>(sheet_corners[i].x()), static_cast<float>(sheet_corners[i].y()));
   }
   cv::Matx33d image_from_sheet = SheetToImage(sheet_quad, image_quad);
+  // Version 1 has no alignment pattern: its fourth point is the quad's corner, not refined.
   const auto zone_sheet = DataZoneInSheet(modules);
   std::array<cv::Point2f, 4> zone_sheet_f, zone_image_f;
   for (int i = 0; i < 4; ++i)

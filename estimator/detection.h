@@ -15,7 +15,8 @@ namespace yardstick {
 
 // A point of the symbol's function patterns: `module` in module coordinates (module (c, r) has
 // its centre at (c, r); its corners lie at half-integers), `pixel` where it was found (raw image
-// pixels). Its marker-frame position is ((c - 14) s, (14 - r) s, 0), s = side / 29 (docs/design/contract.md §3).
+// pixels). Its marker-frame position is ((c + 0.5 - n/2) s, (n/2 - r - 0.5) s, 0), s = side / n for
+// the code's n = 17 + 4 version modules; version 3: ((c - 14) s, (14 - r) s, 0) (docs/design/contract.md §3).
 struct PatternPoint {
   Eigen::Vector2d module = Eigen::Vector2d::Zero();
   Eigen::Vector2d pixel = Eigen::Vector2d::Zero();

@@ -39,7 +39,7 @@ Json PatternPointsToJson(const std::vector<PatternPoint>& points) {
 
 // Module coordinates of a pattern point lie on the symbol or its quiet zone.
 constexpr double kMinModuleCoordinate = -kQuietZoneModules - 0.5;
-constexpr double kMaxModuleCoordinate = kQrModules + kQuietZoneModules - 0.5;
+double MaxModuleCoordinate(int version) { return 17 + 4 * version + kQuietZoneModules - 0.5; }
 
 // Field access that names the place of a malformed entry.
 class Reader {
@@ -81,7 +81,7 @@ class Reader {
     for (int i = 0; i < 4; ++i) out[i] = Point(v[i], field + "[" + std::to_string(i) + "]");
     return out;
   }
-  std::vector<PatternPoint> PatternPoints(const Json& v, const std::string& field) const {
+  std::vector<PatternPoint> PatternPoints(const Json& v, const std::string& field, int version) const {
     if (!v.is_array()) Fail(field, "is not an array of [c, r, x, y]");
     std::vector<PatternPoint> out;
     out.reserve(v.size());
@@ -92,7 +92,7 @@ class Reader {
       PatternPoint p;
       p.module = {Number(e[0], item + "[0]"), Number(e[1], item + "[1]")};
       for (int k = 0; k < 2; ++k) {
-        if (p.module[k] < kMinModuleCoordinate || p.module[k] > kMaxModuleCoordinate) {
+        if (p.module[k] < kMinModuleCoordinate || p.module[k] > MaxModuleCoordinate(version)) {
           Fail(item + "[" + std::to_string(k) + "]",
                "= " + std::to_string(p.module[k]) + " is not a module coordinate of the symbol or its quiet zone");
         }
@@ -208,12 +208,12 @@ FrameDetections FrameDetectionsFromJson(const Json& json, const std::string& whe
     code.quad = r.Points4(r.Field(c, "quad", path), path + ".quad");
     code.datazone = r.Points4(r.Field(c, "datazone", path), path + ".datazone");
     code.centre = r.Point(r.Field(c, "centre", path), path + ".centre");
-    // Optional: files written before pattern points existed have none.
-    if (const auto it = c.find("pattern_points"); it != c.end()) {
-      code.pattern_points = r.PatternPoints(*it, path + ".pattern_points");
-    }
     if (const auto it = c.find("version"); it != c.end()) {
       code.version = static_cast<int>(r.Integer(*it, path + ".version", 1, 40));
+    }
+    // Optional: files written before pattern points existed have none.
+    if (const auto it = c.find("pattern_points"); it != c.end()) {
+      code.pattern_points = r.PatternPoints(*it, path + ".pattern_points", code.version);
     }
     if (const auto it = c.find("ec_level"); it != c.end()) {
       code.ec_level = r.String(*it, path + ".ec_level");

@@ -90,8 +90,8 @@ PnpMethod EffectivePnpMethod(PnpMethod requested, KeypointSet keypoints) {
   return requested;
 }
 
-std::array<Eigen::Vector3d, 4> MarkerKeypoints(KeypointSet keypoints, double side_m) {
-  return keypoints == KeypointSet::kQuad ? QuadCornersInMarker(side_m) : DataZoneInMarker(side_m);
+std::array<Eigen::Vector3d, 4> MarkerKeypoints(KeypointSet keypoints, double side_m, int modules) {
+  return keypoints == KeypointSet::kQuad ? QuadCornersInMarker(side_m, modules) : DataZoneInMarker(side_m, modules);
 }
 
 const std::array<Eigen::Vector2d, 4>& DetectionKeypoints(const CodeDetection& code, KeypointSet keypoints) {
@@ -100,6 +100,7 @@ const std::array<Eigen::Vector2d, 4>& DetectionKeypoints(const CodeDetection& co
 
 Correspondences KeypointCorrespondences(const CodeDetection& code, KeypointSet keypoints, double side_m) {
   Correspondences c;
+  const int modules = QrModulesOfVersion(code.version);
   auto add4 = [&](const std::array<Eigen::Vector3d, 4>& object, const std::array<Eigen::Vector2d, 4>& image) {
     for (int i = 0; i < 4; ++i) {
       c.object.push_back(object[i]);
@@ -107,14 +108,14 @@ Correspondences KeypointCorrespondences(const CodeDetection& code, KeypointSet k
     }
   };
   if (keypoints != KeypointSet::kPatterns || code.pattern_points.empty()) {
-    add4(MarkerKeypoints(keypoints, side_m), DetectionKeypoints(code, keypoints));
+    add4(MarkerKeypoints(keypoints, side_m, modules), DetectionKeypoints(code, keypoints));
     return c;
   }
   // The quad corners stay out: approxPolyDP's integer, contour-biased corners pulled the
   // pose (measured: docs/design/best-estimator.md); the data zone comes first.
-  add4(DataZoneInMarker(side_m), code.datazone);
+  add4(DataZoneInMarker(side_m, modules), code.datazone);
   for (const PatternPoint& p : code.pattern_points) {
-    c.object.push_back(ModuleCentreInMarker(side_m, p.module.x(), p.module.y()));
+    c.object.push_back(ModuleCentreInMarker(side_m, p.module.x(), p.module.y(), modules));
     c.image.push_back(p.pixel);
   }
   return c;

@@ -12,6 +12,7 @@
 
 #include "core/camera.h"
 #include "core/pose.h"
+#include "core/qr_symbol.h"
 #include "estimator/detection.h"
 
 namespace yardstick {
@@ -42,9 +43,10 @@ std::vector<PnpMethod> ParsePnpMethodList(std::string_view text);
 // points are no such square, so there the generic IPPE (any >= 4 coplanar points) stands in.
 PnpMethod EffectivePnpMethod(PnpMethod requested, KeypointSet keypoints);
 
-// Marker-frame object points of the keypoints; side_m is the symbol side without quiet zone.
-// kPatterns has no fixed four: it gives the data zone here (see KeypointCorrespondences).
-std::array<Eigen::Vector3d, 4> MarkerKeypoints(KeypointSet keypoints, double side_m);
+// Marker-frame object points of the keypoints of a `modules`-module symbol; side_m is the
+// symbol side without quiet zone. kPatterns has no fixed four: it gives the data zone here
+// (see KeypointCorrespondences).
+std::array<Eigen::Vector3d, 4> MarkerKeypoints(KeypointSet keypoints, double side_m, int modules = kQrModules);
 // The matching image points of a detection (raw, distorted pixels).
 const std::array<Eigen::Vector2d, 4>& DetectionKeypoints(const CodeDetection& code, KeypointSet keypoints);
 
@@ -53,6 +55,7 @@ struct Correspondences {
   std::vector<Eigen::Vector3d> object;
   std::vector<Eigen::Vector2d> image;
 };
+// The symbol's geometry is that of the detection's own version.
 Correspondences KeypointCorrespondences(const CodeDetection& code, KeypointSet keypoints, double side_m);
 
 enum class PnpStatus {
