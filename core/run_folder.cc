@@ -99,6 +99,11 @@ Json MarkersFileJson(const std::vector<MarkerRecord>& markers) {
       const Eigen::Vector3d& p = *m.surveyed_position;
       list.back()["surveyed_position"] = {p.x(), p.y(), p.z()};
     }
+    // Only where it differs from the file's default, so paper runs keep their bytes.
+    if (m.qr != QrSpec{}) {
+      list.back()["qr"] = {
+          {"version", m.qr.version}, {"ec_level", QrEcLevelName(m.qr.ec_level)}, {"modules", m.qr.modules()}};
+    }
   }
   return {{"qr", {{"version", 3}, {"ec_level", "H"}, {"modules", 29}, {"quiet_zone_modules", 4}}},
           {"units", "metres; side is the 29-module symbol without its quiet zone"},
@@ -133,6 +138,18 @@ std::vector<MarkerRecord> MarkersFromJson(const Json& root, const std::string& f
       }
       marker.surveyed_position = Eigen::Vector3d(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
       if (!marker.surveyed_position->allFinite()) ThrowWrongValue(prefix + "surveyed_position", p, "finite numbers");
+    }
+    if (m.contains("qr")) {
+      const Json& qr = m["qr"];
+      if (!qr.is_object()) ThrowWrongValue(prefix + "qr", qr, "an object {version, ec_level}");
+      const int64_t version = IntegerField(qr, "version", prefix + "qr.");
+      if (version < kQrMinVersion || version > kQrMaxVersion)
+        ThrowWrongValue(prefix + "qr.version", version, "a QR version in 1-40");
+      marker.qr.version = static_cast<int>(version);
+      const std::string level = StringField(qr, "ec_level", prefix + "qr.");
+      const std::optional<QrEcLevel> parsed = ParseQrEcLevel(level);
+      if (!parsed) ThrowWrongValue(prefix + "qr.ec_level", level, "one of L, M, Q, H");
+      marker.qr.ec_level = *parsed;
     }
     markers.push_back(std::move(marker));
   }

@@ -17,6 +17,7 @@
 #include "core/camera.h"
 #include "core/json_io.h"
 #include "core/pose.h"
+#include "core/qr_symbol.h"
 #include "core/world.h"
 
 namespace yardstick {
@@ -57,7 +58,9 @@ struct MarkerRecord {
   std::string id;
   bool ground = false;  // kind: "ground" or "inventory"
   std::string payload;
-  double side_m = 0.0;                            // "side": the 29-module symbol without its quiet zone
+  double side_m = 0.0;  // "side": the symbol without its quiet zone
+  // Its own "qr" object where it is not printed as the file's "qr" (version 3-H).
+  QrSpec qr;
   int mask_id = 0;                                // its value in masks/NNNNNN.png
   Pose T_world_marker = Pose::Identity();         // its origin is the symbol centre
   std::array<Eigen::Vector3d, 4> quad_world;      // "quad": symbol corners TL, TR, BR, BL (metres)

@@ -21,18 +21,18 @@ std::array<Eigen::Vector3d, 4> ToWorld(const Pose& T_world_marker, const std::ar
 
 // Flat marker-frame points onto the marker's (possibly bent) sheet; a flat sheet keeps them.
 std::array<Eigen::Vector3d, 4> OnSheet(const MarkerSpec& marker, std::array<Eigen::Vector3d, 4> points) {
-  for (Eigen::Vector3d& p : points) p = BendMarkerPoint(p, marker.side_m, marker.bend_deg);
+  for (Eigen::Vector3d& p : points) p = BendMarkerPoint(p, marker.side_m, marker.bend_deg, marker.qr.modules());
   return points;
 }
 
 }  // namespace
 
 std::array<Eigen::Vector3d, 4> MarkerQuadInWorld(const MarkerSpec& marker) {
-  return ToWorld(marker.T_world_marker, OnSheet(marker, QuadCornersInMarker(marker.side_m)));
+  return ToWorld(marker.T_world_marker, OnSheet(marker, QuadCornersInMarker(marker.side_m, marker.qr.modules())));
 }
 
 std::array<Eigen::Vector3d, 4> MarkerDataZoneInWorld(const MarkerSpec& marker) {
-  return ToWorld(marker.T_world_marker, OnSheet(marker, DataZoneInMarker(marker.side_m)));
+  return ToWorld(marker.T_world_marker, OnSheet(marker, DataZoneInMarker(marker.side_m, marker.qr.modules())));
 }
 
 Eigen::Vector2d ProjectAtOwnRow(const Eigen::Vector3d& point_world, const Pose& T_world_camera,
@@ -51,8 +51,8 @@ Eigen::Vector2d ProjectAtOwnRow(const Eigen::Vector3d& point_world, const Pose& 
 MarkerView ProjectMarker(const MarkerSpec& marker, const Pose& T_world_camera, const CameraModel& camera,
                          const PoseAtRow* pose_at_row) {
   const Pose T_camera_marker = T_world_camera.inverse() * marker.T_world_marker;
-  const std::array<Eigen::Vector3d, 4> quad = OnSheet(marker, QuadCornersInMarker(marker.side_m));
-  const std::array<Eigen::Vector3d, 4> datazone = OnSheet(marker, DataZoneInMarker(marker.side_m));
+  const std::array<Eigen::Vector3d, 4> quad = OnSheet(marker, QuadCornersInMarker(marker.side_m, marker.qr.modules()));
+  const std::array<Eigen::Vector3d, 4> datazone = OnSheet(marker, DataZoneInMarker(marker.side_m, marker.qr.modules()));
   MarkerView view;
   const Eigen::Vector3d centre_camera = T_camera_marker.translation();
   view.distance_m = centre_camera.norm();

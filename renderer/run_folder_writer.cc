@@ -111,6 +111,7 @@ std::vector<MarkerRecord> MakeMarkerRecords(const Scene& scene) {
     record.ground = m.kind == MarkerKind::kGround;
     record.payload = m.payload;
     record.side_m = m.side_m;
+    record.qr = m.qr;
     record.mask_id = m.mask_id;
     record.T_world_marker = m.T_world_marker;
     record.surveyed_position = m.surveyed_position;

@@ -14,13 +14,15 @@
 
 #include "core/camera.h"
 #include "core/pose.h"
+#include "core/qr_symbol.h"
 #include "core/world.h"  // FieldSource
 
 namespace yardstick {
 
 enum class MarkerKind { kGround, kInventory };
 
-// A printed QR code (version 3-H) with its 4-module white quiet zone.
+// A printed QR code (the paper's version 3-H unless `qr` says otherwise) with its 4-module white
+// quiet zone.
 struct MarkerSpec {
   std::string id;  // unique in the scene, e.g. "G0", "I017"
   MarkerKind kind = MarkerKind::kInventory;
@@ -28,7 +30,8 @@ struct MarkerSpec {
   // unset without one. T_world_marker stays the truth.
   std::optional<Eigen::Vector3d> surveyed_position;
   std::string payload;                     // schema of docs/design/contract.md §3
-  double side_m = 0.2;                     // 29-module symbol without quiet zone
+  double side_m = 0.2;                     // the symbol without its quiet zone
+  QrSpec qr;                               // version and EC level it is printed at
   Pose T_world_marker = Pose::Identity();  // marker frame of docs/design/contract.md §3
   int mask_id = 0;                         // >= 1, its value in the 16-bit instance masks
   // The sheet bent about its y axis through this angle (core/bent_sheet.h); 0 = flat.

@@ -171,11 +171,14 @@ Pose FaceMarkerPose(const Eigen::Vector3d& size_m, Face face, const Eigen::Vecto
   return pose;
 }
 
-double SheetSide(double symbol_side_m) { return symbol_side_m * kQrModulesWithQuietZone / kQrModules; }
+double SheetSide(double symbol_side_m, int modules) {
+  return symbol_side_m * (modules + 2 * kQuietZoneModules) / modules;
+}
 
-bool CodeFitsOnFace(const Eigen::Vector3d& size_m, Face face, const Eigen::Vector2d& offset_m, double side_m) {
+bool CodeFitsOnFace(const Eigen::Vector3d& size_m, Face face, const Eigen::Vector2d& offset_m, double side_m,
+                    int modules) {
   const Eigen::Vector2d extent = FaceExtent(size_m, face);
-  const double half_sheet = SheetSide(side_m) / 2;
+  const double half_sheet = SheetSide(side_m, modules) / 2;
   constexpr double kTolerance = 1e-9;
   return std::abs(offset_m.x()) + half_sheet <= extent.x() / 2 + kTolerance &&
          std::abs(offset_m.y()) + half_sheet <= extent.y() / 2 + kTolerance;
@@ -187,6 +190,7 @@ MarkerSpec InventoryMarker(const InventoryObject& object, const ObjectCode& code
   marker.kind = MarkerKind::kInventory;
   marker.payload = code.payload;
   marker.side_m = code.side_m;
+  marker.qr = code.qr;
   marker.T_world_marker = object.object.T_world_object * FaceMarkerPose(object.object.size_m, code.face, code.offset_m);
   return marker;
 }
@@ -236,7 +240,7 @@ struct LayoutFailure {
 bool TryLayout(const LayoutSpec& spec, uint64_t layout_seed, const std::vector<InventoryObject>& occupied,
                const std::vector<MarkerSpec>& keep_clear, std::vector<InventoryObject>* out, LayoutFailure* failure) {
   const int total_codes = spec.codes < 0 ? spec.count : spec.codes;
-  const double sheet = SheetSide(spec.code_side_m);
+  const double sheet = SheetSide(spec.code_side_m, spec.code_qr.modules());
   const double pitch = sheet + spec.code_gap_m;
   std::vector<Footprint> placed;
   for (const InventoryObject& o : occupied) placed.push_back(FootprintOf(o.object, spec.min_gap_m / 2));
@@ -293,8 +297,8 @@ bool TryLayout(const LayoutSpec& spec, uint64_t layout_seed, const std::vector<I
       bool free = true;
       for (const Footprint& other : placed) free = free && !Overlap(footprint, other);
       for (const MarkerSpec& m : keep_clear) {
-        free = free &&
-               DistanceToFootprint(footprint, m.T_world_marker.translation().head<2>()) > SheetSide(m.side_m) * 0.7072;
+        free = free && DistanceToFootprint(footprint, m.T_world_marker.translation().head<2>()) >
+                           SheetSide(m.side_m, m.qr.modules()) * 0.7072;
       }
       if (!free) continue;
 
@@ -325,6 +329,7 @@ bool TryLayout(const LayoutSpec& spec, uint64_t layout_seed, const std::vector<I
         code.payload = FormatInventoryPayload({ItemName(spec.item_prefix, next_item++)});
         code.face = spec.face;
         code.side_m = spec.code_side_m;
+        code.qr = spec.code_qr;
         // Side faces: rows hang from the top edge (labels sit high, clear of a pallet base).
         const double v = spec.face == Face::kTop ? ((rows - 1) / 2.0 - row) * pitch
                                                  : extent.y() / 2 - spec.code_gap_m - sheet / 2 - row * pitch;

@@ -32,11 +32,13 @@ Eigen::Vector2d FaceExtent(const Eigen::Vector3d& size_m, Face face);
 // centre: marker z is the face's outward normal, marker y is face v (up on side faces).
 Pose FaceMarkerPose(const Eigen::Vector3d& size_m, Face face, const Eigen::Vector2d& offset_m);
 
-// Side of the printed sheet: the symbol and its quiet zone (4 modules each side).
-double SheetSide(double symbol_side_m);
+// Side of the printed sheet of a `modules`-module symbol: the symbol and its quiet zone (4
+// modules each side).
+double SheetSide(double symbol_side_m, int modules = kQrModules);
 
 // True when the sheet of a code (quiet zone included) lies inside the face.
-bool CodeFitsOnFace(const Eigen::Vector3d& size_m, Face face, const Eigen::Vector2d& offset_m, double side_m);
+bool CodeFitsOnFace(const Eigen::Vector3d& size_m, Face face, const Eigen::Vector2d& offset_m, double side_m,
+                    int modules = kQrModules);
 
 // One inventory code on an object, as the scene file gives it.
 struct ObjectCode {
@@ -45,6 +47,7 @@ struct ObjectCode {
   Face face = Face::kPlusX;
   Eigen::Vector2d offset_m = Eigen::Vector2d::Zero();
   double side_m = 0.2;
+  QrSpec qr;
 };
 
 struct InventoryObject {
@@ -83,6 +86,7 @@ struct LayoutSpec {
   std::optional<Eigen::Vector2d> face_towards;
   Face face = Face::kPlusX;
   double code_side_m = 0.2;
+  QrSpec code_qr;            // "version", "ec_level"
   double code_gap_m = 0.04;  // between neighbouring sheets on a face
   std::string item_prefix = "ITEM-";
   int first_item_number = 1;

@@ -111,6 +111,9 @@ Scene ParseSceneYaml(const std::string& text, const fs::path& source, std::optio
     } catch (const InputError& e) {
       throw InputError(YamlWhere(source, inventory_node.Mark()) + ": " + e.what());
     }
+    for (const InventoryObject& object : generated) {
+      for (const ObjectCode& code : object.codes) scene_yaml::CheckPayloadFits(g, code.payload, code.qr);
+    }
     const size_t offset = objects.size();
     for (size_t k = 0; k < generated.size(); ++k) {
       char id[16];

@@ -4,11 +4,32 @@
 
 #include "core/error.h"
 #include "core/payload.h"
+#include "core/qr_symbol.h"
 #include "renderer/scene_yaml_sections.h"
 
 namespace fs = std::filesystem;
 
 namespace yardstick::scene_yaml {
+
+QrSpec ParseQrSpec(YamlMapReader& r, const QrSpec& fallback) {
+  QrSpec spec = fallback;
+  spec.version = r.Int("version", fallback.version);
+  if (spec.version < kQrMinVersion || spec.version > kQrMaxVersion)
+    r.Fail(r.Get("version"), r.Field("version"), std::to_string(spec.version), "a QR version must lie in 1-40");
+  const std::string level = r.String("ec_level", QrEcLevelName(fallback.ec_level));
+  const std::optional<QrEcLevel> parsed = ParseQrEcLevel(level);
+  if (!parsed) r.Fail(r.Get("ec_level"), r.Field("ec_level"), "'" + level + "'", "expected one of L, M, Q, H");
+  spec.ec_level = *parsed;
+  return spec;
+}
+
+void CheckPayloadFits(YamlMapReader& r, const std::string& payload, const QrSpec& spec) {
+  try {
+    EncodeQrSymbol(payload, spec);
+  } catch (const InputError& e) {
+    r.Fail(r.Get("version"), r.Field("version"), std::to_string(spec.version), e.what());
+  }
+}
 
 // Ground codes: the payload is built from the pose, and the pose is the payload's (position
 // in whole millimetres, yaw in whole degrees), so what the code says is exactly true.
@@ -55,6 +76,8 @@ MarkerSpec ParseGroundCode(YamlMapReader& g, size_t index) {
   }
   marker.side_m = payload.side_mm / 1000.0;
   marker.T_world_marker = GroundMarkerPose(payload);
+  marker.qr = ParseQrSpec(g);
+  CheckPayloadFits(g, marker.payload, marker.qr);
   g.Finish();
   return marker;
 }
@@ -79,6 +102,8 @@ MarkerSpec ParseExplicitMarker(YamlMapReader& m, size_t index) {
     m.Fail(m.Get("payload"), m.Field("payload"), "'" + marker.payload + "'", "does not match kind " + kind);
   }
   marker.side_m = m.Positive("side_m", 0.2);
+  marker.qr = ParseQrSpec(m);
+  CheckPayloadFits(m, marker.payload, marker.qr);
   if (m.Has("surveyed_position")) {  // as a resolved scene with a survey error writes it
     if (marker.kind != MarkerKind::kInventory)
       m.Fail(m.Get("surveyed_position"), m.Field("surveyed_position"), "", "only inventory codes have one");

@@ -112,7 +112,9 @@ InventoryObject ParseObject(YamlMapReader& o, size_t index, const fs::path& scen
     code.face = FaceOf(c, "face", Face::kPlusX);
     code.offset_m = c.Vec<2>("offset_m", Eigen::Vector2d::Zero());
     code.side_m = c.Positive("side_m", 0.2);
-    if (!CodeFitsOnFace(object.size_m, code.face, code.offset_m, code.side_m)) {
+    code.qr = ParseQrSpec(c);
+    CheckPayloadFits(c, code.payload, code.qr);
+    if (!CodeFitsOnFace(object.size_m, code.face, code.offset_m, code.side_m, code.qr.modules())) {
       c.Fail(codes[i], c.Field("side_m"), YamlNumberText(code.side_m),
              std::string("the sheet (quiet zone included) does not fit on face ") + FaceName(code.face) +
                  " of the object at offset_m");
@@ -179,6 +181,7 @@ LayoutSpec ParseLayout(YamlMapReader& g, const fs::path& scene_dir) {
   if (g.Has("face_towards")) spec.face_towards = g.RequiredVec<2>("face_towards");
   spec.face = FaceOf(g, "face", spec.face);
   spec.code_side_m = g.Positive("code_side_m", spec.code_side_m);
+  spec.code_qr = ParseQrSpec(g);
   spec.code_gap_m = g.NonNegative("code_gap_m", spec.code_gap_m);
   spec.item_prefix = g.String("item_prefix", spec.item_prefix);
   spec.first_item_number = g.Int("first_item_number", spec.first_item_number);

@@ -33,6 +33,11 @@ struct CodeSheetSpec {
 CodeSheetSpec ParseCodeSheets(YamlMapReader& c);
 double DrawCodeBendDeg(const CodeSheetSpec& sheets, uint64_t seed, size_t marker_index);
 
+// A code's `version` (1-40) and `ec_level` (L, M, Q or H) under `r`, `fallback`'s where absent.
+QrSpec ParseQrSpec(YamlMapReader& r, const QrSpec& fallback = {});
+// Fails at `r`'s `version` (or the map itself) when `payload` does not fit `spec`, naming both.
+void CheckPayloadFits(YamlMapReader& r, const std::string& payload, const QrSpec& spec);
+
 // `ground_codes[index]`: the payload and the pose from each other.
 MarkerSpec ParseGroundCode(YamlMapReader& g, size_t index);
 // `markers[index]`: a marker given in full (kind, payload, T_world_marker).

@@ -125,6 +125,10 @@ std::string ResolvedSceneYaml(const Scene& scene) {
     out << YAML::Key << "kind" << YAML::Value << (m.kind == MarkerKind::kGround ? "ground" : "inventory");
     out << YAML::Key << "payload" << YAML::Value << YAML::DoubleQuoted << m.payload;
     out << YAML::Key << "side_m" << YAML::Value << Shortest(m.side_m);
+    if (m.qr != QrSpec{}) {  // the paper's 3-H stays implicit, so paper runs keep their bytes
+      out << YAML::Key << "version" << YAML::Value << m.qr.version;
+      out << YAML::Key << "ec_level" << YAML::Value << QrEcLevelName(m.qr.ec_level);
+    }
     if (m.surveyed_position) {  // as drawn from the survey; absent without one
       out << YAML::Key << "surveyed_position" << YAML::Value;
       EmitVector(out, m.surveyed_position->data(), 3);

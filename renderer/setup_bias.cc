@@ -108,8 +108,8 @@ void ApplySurvey(const SurveySpec& spec, uint64_t seed, std::vector<MarkerSpec>&
     MarkerSpec& marker = markers[i];
     marker.side_m *= scale;
     if (marker.kind == MarkerKind::kGround) {
-      marker.T_world_marker =
-          TrueGroundPose(marker.T_world_marker, SheetSide(marker.side_m), DrawGroundPlacement(spec, seed, i));
+      marker.T_world_marker = TrueGroundPose(marker.T_world_marker, SheetSide(marker.side_m, marker.qr.modules()),
+                                             DrawGroundPlacement(spec, seed, i));
     } else {
       marker.surveyed_position = SurveyedPosition(spec, seed, i, marker.T_world_marker.translation());
     }

@@ -6,6 +6,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "core/qr_symbol.h"
+
 namespace yardstick {
 
 // Texels per QR module in marker textures. Module edges then fall on texel boundaries, which
@@ -13,13 +15,13 @@ namespace yardstick {
 inline constexpr int kMarkerTexelsPerModule = 8;
 
 // The printed sheet (symbol + 4-module white quiet zone), 8UC1, 0 dark, 255 light, top row
-// first. Throws InputError when the payload does not fit version 3-H.
-cv::Mat MarkerSheetImage(const std::string& payload);
+// first. Throws InputError when the payload does not fit `spec`.
+cv::Mat MarkerSheetImage(const std::string& payload, const QrSpec& spec = {});
 
 // Two triangles covering the sheet in the marker frame (docs/design/contract.md §3), counter-clockwise seen
 // from the printed face (+z), interleaved as MeshPart vertices (position, normal +z, texture
-// coordinates with v = 0 at the sheet's top edge).
-std::vector<float> MarkerSheetVertices(double side_m);
+// coordinates with v = 0 at the sheet's top edge), for a `modules`-module symbol.
+std::vector<float> MarkerSheetVertices(double side_m, int modules = kQrModules);
 inline constexpr unsigned kMarkerSheetIndices[6] = {0, 1, 2, 0, 2, 3};
 
 // The sheet bent through `bend_deg` (core/bent_sheet.h): a strip of two triangles per half
@@ -34,6 +36,6 @@ struct SheetMesh {
   std::vector<uint32_t> indices;
 };
 inline constexpr int kBentSheetStripsPerModule = 2;
-SheetMesh BentMarkerSheetMesh(double side_m, double bend_deg);
+SheetMesh BentMarkerSheetMesh(double side_m, double bend_deg, int modules = kQrModules);
 
 }  // namespace yardstick

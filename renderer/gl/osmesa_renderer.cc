@@ -111,7 +111,10 @@ struct MarkerInstance {
   Eigen::Matrix4d world_from_model;  // marker pose with the side as a uniform scale
   GLuint mask_id = 0;
   BoundingSphere bounds;
-  GpuMeshPart bent_sheet;  // its own mesh when the sheet is bent (vertex_array 0: the flat sheet)
+  // Its own mesh when the sheet is bent or not of 29 modules (vertex_array 0: the shared
+  // flat version-3 sheet).
+  GpuMeshPart own_sheet;
+  int symbol_modules = kQrModules;
 };
 
 // The view volume of image rows [first_row, last_row) as inward half-spaces n . p >= 0 in the
@@ -250,11 +253,11 @@ OsmesaRenderer::~OsmesaRenderer() {
   }
   for (GpuMesh& mesh : meshes_) DestroyGpuMesh(&mesh);
   for (const MarkerInstance& marker : markers_) glDeleteTextures(1, &marker.texture);
-  GpuMesh bent;
+  GpuMesh own_sheets;
   for (const MarkerInstance& marker : markers_) {
-    if (marker.bent_sheet.vertex_array != 0) bent.parts.push_back(marker.bent_sheet);
+    if (marker.own_sheet.vertex_array != 0) own_sheets.parts.push_back(marker.own_sheet);
   }
-  DestroyGpuMesh(&bent);
+  DestroyGpuMesh(&own_sheets);
   glDeleteTextures(1, &ground_variation_);
   GpuMesh singles;
   singles.parts = {ground_, marker_sheet_};
@@ -339,23 +342,30 @@ void OsmesaRenderer::LoadScene(const Scene& scene) {
 
   for (const MarkerSpec& marker : scene.markers) {
     MarkerInstance instance;
-    instance.texture = UploadTexture(MarkerSheetImage(marker.payload), std::min(anisotropy_, kMarkerAnisotropy), false,
-                                     MipFilter::kTrilinear);
+    const int modules = marker.qr.modules();
+    instance.symbol_modules = modules;
+    instance.texture = UploadTexture(MarkerSheetImage(marker.payload, marker.qr),
+                                     std::min(anisotropy_, kMarkerAnisotropy), false, MipFilter::kTrilinear);
     instance.world_from_model = (marker.T_world_marker * Eigen::Scaling(marker.side_m)).matrix();
     instance.mask_id = static_cast<GLuint>(marker.mask_id);
     std::vector<Eigen::Vector3d> corners;
     if (marker.bend_deg != 0.0) {
       // Unit side like the flat sheet: bending scales with the sheet, so world_from_model's
       // scaling makes it the marker's own curl.
-      const SheetMesh bent = BentMarkerSheetMesh(1.0, marker.bend_deg);
-      instance.bent_sheet = UploadMeshPart(bent.vertices, bent.indices);
+      const SheetMesh bent = BentMarkerSheetMesh(1.0, marker.bend_deg, modules);
+      instance.own_sheet = UploadMeshPart(bent.vertices, bent.indices);
       for (size_t k = 0; k < bent.vertices.size(); k += kMeshFloatsPerVertex) {
         const Eigen::Vector3d p(bent.vertices[k], bent.vertices[k + 1], bent.vertices[k + 2]);
         corners.push_back((instance.world_from_model * p.homogeneous()).head<3>());
       }
     }
+    const std::vector<float> flat = modules == kQrModules ? sheet : MarkerSheetVertices(1.0, modules);
+    if (marker.bend_deg == 0.0 && modules != kQrModules) {
+      instance.own_sheet =
+          UploadMeshPart(flat, std::vector<uint32_t>(std::begin(kMarkerSheetIndices), std::end(kMarkerSheetIndices)));
+    }
     for (int k = 0; k < 4 && marker.bend_deg == 0.0; ++k) {
-      const Eigen::Vector3d p(sheet[k * kMeshFloatsPerVertex], sheet[k * kMeshFloatsPerVertex + 1], 0.0);
+      const Eigen::Vector3d p(flat[k * kMeshFloatsPerVertex], flat[k * kMeshFloatsPerVertex + 1], 0.0);
       corners.push_back((instance.world_from_model * p.homogeneous()).head<3>());
     }
     instance.bounds = SphereAround(corners);
@@ -506,9 +516,7 @@ RenderedView OsmesaRenderer::Draw(const Pose& T_world_camera, bool with_depth, i
   glEnable(GL_POLYGON_OFFSET_FILL);
   glPolygonOffset(1.0f, 8.0f);
   SetCommonUniforms(marker_program_);
-  glUniform1f(marker_sheet_modules_, static_cast<float>(kQrModulesWithQuietZone));
   glUniform1f(marker_quiet_modules_, static_cast<float>(kQuietZoneModules));
-  glUniform1f(marker_symbol_modules_, static_cast<float>(kQrModules));
   if (laminated_) {
     const Eigen::Vector3f eye = T_world_camera.translation().cast<float>();
     glUniform3f(marker_camera_world_, eye.x(), eye.y(), eye.z());
@@ -521,12 +529,14 @@ RenderedView OsmesaRenderer::Draw(const Pose& T_world_camera, bool with_depth, i
     SetTransformUniforms(marker_program_, clip_from_world, camera_from_world, marker.world_from_model);
     if (laminated_) SetMatrix4(marker_world_from_model_, marker.world_from_model);
     glUniform1ui(marker_mask_id_, marker.mask_id);
+    glUniform1f(marker_sheet_modules_, static_cast<float>(marker.symbol_modules + 2 * kQuietZoneModules));
+    glUniform1f(marker_symbol_modules_, static_cast<float>(marker.symbol_modules));
     glBindTexture(GL_TEXTURE_2D, marker.texture);
-    const bool bent = marker.bent_sheet.vertex_array != 0;
-    const GpuMeshPart& sheet = bent ? marker.bent_sheet : marker_sheet_;
-    if (bent) glBindVertexArray(sheet.vertex_array);
+    const bool own = marker.own_sheet.vertex_array != 0;
+    const GpuMeshPart& sheet = own ? marker.own_sheet : marker_sheet_;
+    if (own) glBindVertexArray(sheet.vertex_array);
     glDrawElements(GL_TRIANGLES, sheet.index_count, GL_UNSIGNED_INT, nullptr);
-    if (bent) glBindVertexArray(marker_sheet_.vertex_array);
+    if (own) glBindVertexArray(marker_sheet_.vertex_array);
   }
   glDisable(GL_POLYGON_OFFSET_FILL);
   glDisable(GL_CULL_FACE);

@@ -63,3 +63,9 @@ if(TARGET yardstick::renderer_gl)
     LIBS yardstick::core)
   add_dependencies(output_safety_cli_test yardstick)
 endif()
+
+# Rendered flights past codes of QR versions 2, 4 and 6: the oracle geometry check at each.
+if(TARGET yardstick::renderer_gl)
+  yardstick_add_test(any_version_flight_test SOURCES any_version_flight_test.cc LIBS yardstick::core)
+  add_dependencies(any_version_flight_test yardstick)
+endif()

@@ -58,6 +58,7 @@ void ExpectSame(const MarkerRecord& a, const MarkerRecord& b) {
   EXPECT_EQ(a.payload, b.payload);
   EXPECT_EQ(a.side_m, b.side_m);
   EXPECT_EQ(a.mask_id, b.mask_id);
+  EXPECT_EQ(a.qr, b.qr);
   EXPECT_EQ(a.T_world_marker.matrix(), b.T_world_marker.matrix());
   for (int k = 0; k < 4; ++k) {
     EXPECT_EQ(a.quad_world[k], b.quad_world[k]) << a.id << " quad " << k;
@@ -186,6 +187,30 @@ TEST_F(RunFolderFormatTest, WhatIsWrittenReadsBackExactly) {
     EXPECT_EQ(records[i].timestamp_s, records_[i].timestamp_s);
     ASSERT_EQ(records[i].markers.size(), records_[i].markers.size());
     for (size_t k = 0; k < records[i].markers.size(); ++k) ExpectSame(records[i].markers[k], records_[i].markers[k]);
+  }
+}
+
+// A code printed at another version carries its own "qr"; a 3-H one none (paper runs keep
+// their bytes), and a bad one is named.
+TEST_F(RunFolderFormatTest, AMarkerOfAnotherVersionCarriesItsOwnQr) {
+  markers_[1].qr = QrSpec{6, QrEcLevel::kM};
+  const Json json = MarkersFileJson(markers_);
+  EXPECT_FALSE(json["markers"][0].contains("qr"));
+  EXPECT_EQ(json["markers"][1]["qr"], Json::parse(R"({"version": 6, "ec_level": "M", "modules": 41})"));
+  WriteAll();
+  const std::vector<MarkerRecord> markers = RunFolder(root_).ReadMarkers();
+  ASSERT_EQ(markers.size(), 2u);
+  EXPECT_EQ(markers[0].qr, QrSpec{});
+  EXPECT_EQ(markers[1].qr, (QrSpec{6, QrEcLevel::kM}));
+  for (const auto& [breaks, expected] : std::vector<std::pair<Json, std::string>>{
+           {Json::parse(R"({"version": 41, "ec_level": "M"})"), "markers[1].qr.version = 41: expected a QR version"},
+           {Json::parse(R"({"version": 2, "ec_level": "Z"})"), "markers[1].qr.ec_level = \"Z\": expected one of"},
+           {Json(7), "markers[1].qr = 7: expected an object"}}) {
+    Json bad = json;
+    bad["markers"][1]["qr"] = breaks;
+    WriteJsonAtomic(RunFolderPaths(root_).markers_json(), bad);
+    const std::string message = Message([&] { RunFolder(root_).ReadMarkers(); });
+    EXPECT_NE(message.find(expected), std::string::npos) << message;
   }
 }
 

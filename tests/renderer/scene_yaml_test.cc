@@ -265,6 +265,58 @@ TEST_F(SceneYamlTest, DuplicatePayloadIsRefused) {
   EXPECT_NE(message.find("same payload"), std::string::npos) << message;
 }
 
+// Codes printed at other versions and levels: per code, per generated layout, kept by the
+// resolved scene; the paper's 3-H is the default and stays implicit in the resolved text.
+TEST_F(SceneYamlTest, CodesTakeTheirVersionAndLevel) {
+  std::string text = kMinimal;
+  text.replace(text.find("  - position: [0, 0, 0]"), 23, "  - position: [0, 0, 0]\n    version: 4\n    ec_level: M");
+  text.replace(text.find("        face: \"+x\""), 18, "        face: \"+x\"\n        version: 6\n        ec_level: q");
+  text += R"(inventory:
+  count: 1
+  codes: 2
+  assets: [carton]
+  region: {shape: rect, x: [2, 3], y: [2, 3]}
+  version: 2
+)";
+  const Scene scene = Parse(text, 3);
+  ASSERT_EQ(scene.markers.size(), 4u);
+  EXPECT_EQ(scene.markers[0].qr, (QrSpec{4, QrEcLevel::kM}));
+  EXPECT_EQ(scene.markers[1].qr, (QrSpec{6, QrEcLevel::kQ}));
+  EXPECT_EQ(scene.markers[2].qr, (QrSpec{2, QrEcLevel::kH}));
+  EXPECT_EQ(scene.markers[3].qr, (QrSpec{2, QrEcLevel::kH}));
+  const std::string resolved = ResolvedSceneYaml(scene);
+  const Scene again = Parse(resolved);
+  for (size_t i = 0; i < scene.markers.size(); ++i) EXPECT_EQ(again.markers[i].qr, scene.markers[i].qr) << i;
+  EXPECT_EQ(ResolvedSceneYaml(Parse(ResolvedSceneYaml(Parse(kMinimal)))).find("version:"), std::string::npos);
+}
+
+// A ground payload too long for its version is bad input naming the version and the payload.
+TEST_F(SceneYamlTest, APayloadThatDoesNotFitItsVersionNamesBoth) {
+  std::string text = kMinimal;
+  text.replace(text.find("  - position: [0, 0, 0]"), 23, "  - position: [0, 0, 0]\n    version: 2");
+  const std::string message = ErrorOf(text);  // 22 characters; 2-H holds 20
+  EXPECT_NE(message.find("scene.yaml:5:"), std::string::npos) << message;
+  EXPECT_NE(message.find("ground_codes[0].version = 2"), std::string::npos) << message;
+  EXPECT_NE(message.find("'YS1:G:0:+0:+0:+0:0:200' (22 characters) does not fit version 2-H"), std::string::npos)
+      << message;
+  std::string fits = kMinimal;  // 2-Q holds 29
+  fits.replace(fits.find("  - position: [0, 0, 0]"), 23, "  - position: [0, 0, 0]\n    version: 2\n    ec_level: Q");
+  EXPECT_EQ(Parse(fits).markers[0].qr, (QrSpec{2, QrEcLevel::kQ}));
+  std::string layout = kMinimal;
+  layout +=
+      "inventory:\n  count: 1\n  assets: [carton]\n  region: {shape: rect, x: [2, 3], y: [2, 3]}\n"
+      "  item_prefix: LONG-ITEM-NAME-\n  version: 1\n";
+  const std::string generated = ErrorOf(layout);
+  EXPECT_NE(generated.find("inventory.version = 1"), std::string::npos) << generated;
+  EXPECT_NE(generated.find("does not fit version 1-H"), std::string::npos) << generated;
+  std::string level = kMinimal;
+  level.replace(level.find("  - position: [0, 0, 0]"), 23, "  - position: [0, 0, 0]\n    ec_level: X");
+  EXPECT_NE(ErrorOf(level).find("ground_codes[0].ec_level = 'X'"), std::string::npos);
+  std::string version = kMinimal;
+  version.replace(version.find("  - position: [0, 0, 0]"), 23, "  - position: [0, 0, 0]\n    version: 41");
+  EXPECT_NE(ErrorOf(version).find("ground_codes[0].version = 41"), std::string::npos);
+}
+
 TEST_F(SceneYamlTest, ResolvedSceneLoadsIntoTheSameScene) {
   std::string text = kMinimal;
   text += "  jitter: {hover_wobble_m: 0.05, yaw_noise_deg: 2}\n";
