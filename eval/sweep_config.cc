@@ -1,6 +1,8 @@
 #include "eval/sweep_config.h"
 
 #include <algorithm>
+#include <cctype>
+#include <optional>
 
 #include <yaml-cpp/yaml.h>
 
@@ -16,7 +18,15 @@ namespace fs = std::filesystem;
 namespace yardstick {
 namespace {
 
-// Sets `dotted` (a.b.c) in `root` to the scalar `value`, creating maps on the way.
+// The index a path part names in a list of `size` items (ground_codes.0.version), or nothing.
+std::optional<size_t> ListIndex(const std::string& part, size_t size) {
+  if (part.empty() || part.size() > 6 || !std::all_of(part.begin(), part.end(), ::isdigit)) return std::nullopt;
+  const size_t index = std::stoul(part);
+  return index < size ? std::optional<size_t>(index) : std::nullopt;
+}
+
+// Sets `dotted` (a.b.c) in `root` to the scalar `value`, creating maps on the way; a number
+// after a list (ground_codes.0.side_m) names one of its items, which must exist.
 void SetPath(YAML::Node root, const std::string& dotted, const std::string& value) {
   std::vector<std::string> keys;
   std::stringstream parts(dotted);
@@ -24,10 +34,35 @@ void SetPath(YAML::Node root, const std::string& dotted, const std::string& valu
   while (std::getline(parts, key, '.')) keys.push_back(key);
   YAML::Node node = root;
   for (size_t i = 0; i + 1 < keys.size(); ++i) {
-    if (!node[keys[i]] || !node[keys[i]].IsMap()) node[keys[i]] = YAML::Node(YAML::NodeType::Map);
+    if (node.IsSequence()) {
+      const std::optional<size_t> index = ListIndex(keys[i], node.size());
+      if (!index) {
+        throw InputError("scene path '" + dotted + "': '" + keys[i] + "' is not an item of a list of " +
+                         std::to_string(node.size()));
+      }
+      node.reset(node[*index]);
+      continue;
+    }
+    if (!node[keys[i]] || !(node[keys[i]].IsMap() || node[keys[i]].IsSequence()))
+      node[keys[i]] = YAML::Node(YAML::NodeType::Map);
     node.reset(node[keys[i]]);
   }
+  if (node.IsSequence() || (node.IsMap() && node[keys.back()] && node[keys.back()].IsSequence())) {
+    throw InputError("scene path '" + dotted + "' ends in a list: name a field of one of its items");
+  }
   node[keys.back()] = YAML::Load(value);
+}
+
+// `paths` is one dotted path or several joined by commas (ground_codes.0.side_m,
+// inventory.code_side_m): one axis that sets each of them to the same value.
+void SetPaths(YAML::Node root, const std::string& paths, const std::string& value) {
+  std::stringstream parts(paths);
+  std::string path;
+  while (std::getline(parts, path, ',')) {
+    const size_t first = path.find_first_not_of(' '), last = path.find_last_not_of(' ');
+    if (first == std::string::npos) throw InputError("scene path '" + paths + "' has an empty part");
+    SetPath(root, path.substr(first, last - first + 1), value);
+  }
 }
 
 }  // namespace
@@ -231,15 +266,15 @@ std::vector<SweepCase> ErrorBudgetCases(const std::vector<SweepCase>& sources_of
 
 std::string TrialSceneYaml(const SweepConfig& config, const TrialSpec& trial) {
   YAML::Node scene = LoadYamlFile(config.scene);
-  for (const auto& [key, value] : config.scene_overrides) SetPath(scene, key, value);
+  for (const auto& [key, value] : config.scene_overrides) SetPaths(scene, key, value);
   for (const auto& [key, value] : trial.assignment) {
     if (key != kSweepCaseAxis) {
-      SetPath(scene, key, value);
+      SetPaths(scene, key, value);
       continue;
     }
     for (const SweepCase& c : config.cases)
       if (c.name == value)
-        for (const auto& [path, text] : c.set) SetPath(scene, path, text);
+        for (const auto& [path, text] : c.set) SetPaths(scene, path, text);
   }
   YAML::Emitter out;
   out << scene;

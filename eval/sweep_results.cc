@@ -45,7 +45,7 @@ void CheckRow(const Json& row, size_t index) {
   need("params", row.contains("params") && row.at("params").is_object());
   if (row.at("located").get<int>() > 0) need("mean_m", row.contains("mean_m") && row.at("mean_m").is_number());
   if (row.contains("method") && !row.at("method").is_string()) need("method", false);
-  for (const char* field : {"with_covariance", "inside_95"}) {
+  for (const char* field : {"with_covariance", "inside_95", "code_views", "decoded_views"}) {
     if (row.contains(field) && !row.at(field).is_number_integer()) need(field, false);
   }
 }
@@ -126,8 +126,8 @@ MergedSweep MergeSweepRows(std::vector<Json> rows) {
     std::vector<double> means;
     std::vector<std::optional<World>> worlds;
     int unrecorded = 0;  // rows of shards written before trials recorded their world
-    int located = 0, codes = 0, with_covariance = 0, inside_95 = 0;
-    bool counts_coverage = true;
+    int located = 0, codes = 0, with_covariance = 0, inside_95 = 0, code_views = 0, decoded_views = 0;
+    bool counts_coverage = true, counts_decoding = true;
     for (const Json* r : members) {
       if (r->contains("world")) {
         worlds.push_back(WorldFromJson(r->at("world"), "sweep row of trial " + r->at("trial").dump() + ": world."));
@@ -144,6 +144,12 @@ MergedSweep MergeSweepRows(std::vector<Json> rows) {
       if (counts_coverage) {
         with_covariance += r->at("with_covariance").get<int>();
         inside_95 += r->at("inside_95").get<int>();
+      }
+      // Likewise the decode rate (shards written before rows counted views have none).
+      counts_decoding = counts_decoding && r->contains("code_views") && r->contains("decoded_views");
+      if (counts_decoding) {
+        code_views += r->at("code_views").get<int>();
+        decoded_views += r->at("decoded_views").get<int>();
       }
     }
     const ErrorStats stats = ComputeErrorStats(means);
@@ -181,6 +187,11 @@ MergedSweep MergeSweepRows(std::vector<Json> rows) {
       // null, not 0, when no located code carried a covariance: there is no share to report.
       cell["coverage_95"] =
           with_covariance > 0 ? Json(static_cast<double>(inside_95) / with_covariance) : Json(nullptr);
+    }
+    if (counts_decoding) {
+      cell["code_views"] = code_views;
+      cell["decoded_views"] = decoded_views;
+      cell["decode_rate"] = code_views > 0 ? Json(static_cast<double>(decoded_views) / code_views) : Json(nullptr);
     }
     summary.push_back(std::move(cell));
   }
@@ -234,18 +245,22 @@ std::string SweepWorldLines(const Json& summary) {
 }
 
 std::string SweepSummaryTable(const Json& summary) {
-  std::string table = StringPrintf("%-6s %-40s %-6s %-9s %-6s %7s %10s %10s %22s %10s\n", "cell", "params", "method",
-                                   "keypoints", "pnp", "trials", "located", "mean (m)", "95% CI (m)", "in 95% ell");
+  std::string table =
+      StringPrintf("%-6s %-40s %-6s %-9s %-6s %7s %8s %10s %10s %22s %10s\n", "cell", "params", "method", "keypoints",
+                   "pnp", "trials", "decoded", "located", "mean (m)", "95% CI (m)", "in 95% ell");
   for (const Json& cell : summary.at("cells")) {
     const bool has_coverage = cell.contains("coverage_95") && cell["coverage_95"].is_number();
     const std::string coverage =
         has_coverage ? std::to_string(static_cast<int>(std::lround(100.0 * cell["coverage_95"].get<double>()))) + "%"
                      : "-";
+    const bool has_decode_rate = cell.contains("decode_rate") && cell["decode_rate"].is_number();
+    const std::string decoded =
+        has_decode_rate ? StringPrintf("%.1f%%", 100.0 * cell["decode_rate"].get<double>()) : "-";
     const std::string prefix =
-        StringPrintf("%-6d %-40s %-6s %-9s %-6s %7d %9.1f%% ", cell["cell"].get<int>(), cell["params"].dump().c_str(),
-                     cell.value("method", std::string("paper")).c_str(), cell["keypoints"].get<std::string>().c_str(),
-                     cell["pnp"].get<std::string>().c_str(), cell["trials"].get<int>(),
-                     100.0 * cell["located_fraction"].get<double>());
+        StringPrintf("%-6d %-40s %-6s %-9s %-6s %7d %8s %9.1f%% ", cell["cell"].get<int>(),
+                     cell["params"].dump().c_str(), cell.value("method", std::string("paper")).c_str(),
+                     cell["keypoints"].get<std::string>().c_str(), cell["pnp"].get<std::string>().c_str(),
+                     cell["trials"].get<int>(), decoded.c_str(), 100.0 * cell["located_fraction"].get<double>());
     if (!cell["mean_of_mean_error_m"].is_number()) {
       table += prefix + StringPrintf("%10s   %-16s %10s\n", "-", "[-]", coverage.c_str());
       continue;

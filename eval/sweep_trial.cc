@@ -1,6 +1,7 @@
 #include "eval/sweep_trial.h"
 
 #include <chrono>
+#include <set>
 
 #include "core/error.h"
 #include "core/progress.h"
@@ -12,6 +13,7 @@
 #include "renderer/run_folder_writer.h"
 #include "renderer/scene.h"
 #include "renderer/scene_yaml.h"
+#include "renderer/trajectory.h"
 
 namespace yardstick {
 namespace {
@@ -59,6 +61,8 @@ Json SweepRowJson(const SweepRow& row) {
               {"located", row.located},
               {"with_covariance", row.with_covariance},
               {"inside_95", row.inside_95},
+              {"code_views", row.code_views},
+              {"decoded_views", row.decoded_views},
               // null, not 0 (a perfect score), when the trial located nothing: there is no error.
               {"mean_m", row.located > 0 ? Json(row.mean_m) : Json(nullptr)},
               {"sd_m", row.located > 0 ? Json(row.sd_m) : Json(nullptr)},
@@ -69,6 +73,21 @@ Json SweepRowJson(const SweepRow& row) {
   if (row.surveyed_median_m) out["surveyed_median_m"] = *row.surveyed_median_m;
   if (row.world) out["world"] = WorldToJson(*row.world);
   return out;
+}
+
+std::pair<int, int> CountDecodedViews(const Scene& scene, const std::vector<FrameDetections>& frames) {
+  const Trajectory trajectory(scene.trajectory, scene.vibration);
+  int views = 0, decoded = 0;
+  for (const FrameDetections& frame : frames) {
+    std::set<std::string> payloads;
+    for (const CodeDetection& code : frame.codes) payloads.insert(code.payload);
+    for (const MarkerInFrame& m : MarkersInView(scene, trajectory.PoseAt(frame.timestamp_s), cv::Mat())) {
+      if (!m.view.in_image || !m.view.facing) continue;
+      ++views;
+      decoded += payloads.count(scene.markers[m.marker_index].payload) > 0 ? 1 : 0;
+    }
+  }
+  return {views, decoded};
 }
 
 std::vector<SweepRow> RunSweepTrial(const SweepConfig& config, const TrialSpec& trial,
@@ -88,6 +107,7 @@ std::vector<SweepRow> RunSweepTrial(const SweepConfig& config, const TrialSpec& 
   header.segmenter = segmenter->name();
   const std::vector<FrameDetections> frames = RunFrontHalf(*source, *segmenter, front);
   const std::vector<TruthMarker> truth = MakeMarkerRecords(scene);
+  const auto [code_views, decoded_views] = CountDecodedViews(scene, frames);
   std::vector<SweepRow> rows;
   for (auto& [method, options] : TrialSettings(config)) {
     options.num_threads = 1;
@@ -107,6 +127,8 @@ std::vector<SweepRow> RunSweepTrial(const SweepConfig& config, const TrialSpec& 
     row.frames_with_pose = result.frames_with_pose;
     row.codes = static_cast<int>(report.codes.size());
     row.located = report.errors.count;
+    row.code_views = code_views;
+    row.decoded_views = decoded_views;
     for (const CodeScore& code : report.codes) {
       if (!code.mahalanobis2) continue;
       ++row.with_covariance;

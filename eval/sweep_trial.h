@@ -16,6 +16,7 @@
 #include "core/frame_source.h"
 #include "core/json_io.h"
 #include "core/world.h"
+#include "estimator/detection.h"
 #include "estimator/pose/pnp.h"
 #include "eval/sweep_config.h"
 
@@ -43,6 +44,10 @@ struct SweepRow {
   int located = 0;
   int with_covariance = 0;  // located codes with a covariance
   int inside_95 = 0;        // ... whose true error lies inside their 95% ellipsoid
+  // The decode rate's counts: (frame, code) pairs with the whole symbol in the image and its
+  // face towards the camera, and those of them the front half decoded (same for every setting).
+  int code_views = 0;
+  int decoded_views = 0;
   double mean_m = 0.0;
   double sd_m = 0.0;
   double median_m = 0.0;
@@ -52,6 +57,10 @@ struct SweepRow {
   std::optional<double> surveyed_mean_m, surveyed_sd_m, surveyed_median_m;
   std::optional<World> world;  // the trial's scene and field sources (renderer/field_sources.h)
 };
+
+// How many (frame, code) views of `scene` show a code whole and facing the camera, and how many
+// of them `frames` decoded (by payload), at each frame's pose at its timestamp.
+std::pair<int, int> CountDecodedViews(const Scene& scene, const std::vector<FrameDetections>& frames);
 
 // The shard file's JSON object of a row (the keys `sweep merge` reads).
 Json SweepRowJson(const SweepRow& row);

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <string>
 
+#include <yaml-cpp/yaml.h>
+
 #include "core/error.h"
 #include "eval/sweep_trial.h"
 
@@ -165,6 +167,34 @@ TEST_F(SweepConfigTest, CasesAreTheFirstAxisAndSetTheirValues) {
   EXPECT_EQ(clean.find("noise_sigma: 9"), std::string::npos) << clean;
   // Cases alone need no grid.
   EXPECT_EQ(LoadSweepConfig(Write("cases:\n  - name: a\n  - name: b\n")).trials(), 2);
+}
+
+// A number after a list names one of its items (ground_codes.0.version); one past the end, or
+// a path ending at the list, is refused naming the path.
+TEST_F(SweepConfigTest, AListItemIsNamedByItsIndex) {
+  const SweepConfig config =
+      LoadSweepConfig(Write("grid:\n  ground_codes.0.version: [2, 4]\n  objects.1.codes.0.side_m: 0.15\n"));
+  const std::string scene = TrialSceneYaml(config, MakeTrial(config, 1));
+  const YAML::Node root = YAML::Load(scene);
+  EXPECT_EQ(root["ground_codes"][0]["version"].as<int>(), 4);
+  EXPECT_EQ(root["ground_codes"][0]["side_m"].as<double>(), 0.2);  // the item keeps its other fields
+  EXPECT_EQ(root["objects"][1]["codes"][0]["side_m"].as<double>(), 0.15);
+  EXPECT_EQ(root["objects"][0]["codes"][0]["side_m"].as<double>(), 0.2);
+  // Several paths joined by commas: one axis setting each of them.
+  const SweepConfig joined =
+      LoadSweepConfig(Write("grid:\n  \"ground_codes.0.ec_level, inventory.ec_level\": [M, Q]\n"));
+  const YAML::Node both = YAML::Load(TrialSceneYaml(joined, MakeTrial(joined, 1)));
+  EXPECT_EQ(both["ground_codes"][0]["ec_level"].as<std::string>(), "Q");
+  EXPECT_EQ(both["inventory"]["ec_level"].as<std::string>(), "Q");
+  for (const std::string& path : {"ground_codes.1.version", "ground_codes.x.version", "ground_codes"}) {
+    const SweepConfig bad = LoadSweepConfig(Write("grid:\n  " + path + ": 4\n"));
+    try {
+      TrialSceneYaml(bad, MakeTrial(bad, 0));
+      ADD_FAILURE() << path;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("'" + path + "'"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST_F(SweepConfigTest, AnErrorBudgetMakesAllOnAllOffOnlyAndWithoutCases) {

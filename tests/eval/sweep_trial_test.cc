@@ -46,6 +46,8 @@ SweepRow SampleRow() {
   row.located = 4;
   row.with_covariance = 3;
   row.inside_95 = 2;
+  row.code_views = 40;
+  row.decoded_views = 37;
   row.mean_m = 0.0125;
   row.sd_m = 0.003;
   row.median_m = 0.011;
@@ -55,10 +57,11 @@ SweepRow SampleRow() {
 
 TEST(SweepRowJsonTest, ExactKeysInOrder) {
   const Json json = SweepRowJson(SampleRow());
-  EXPECT_EQ(Keys(json),
-            (std::vector<std::string>{"trial", "trials_total", "cell", "repeat", "params", "seed", "method",
-                                      "keypoints", "pnp", "frames", "frames_with_pose", "codes", "located",
-                                      "with_covariance", "inside_95", "mean_m", "sd_m", "median_m", "max_m"}));
+  EXPECT_EQ(Keys(json), (std::vector<std::string>{
+                            "trial",   "trials_total",    "cell",      "repeat",     "params",           "seed",
+                            "method",  "keypoints",       "pnp",       "frames",     "frames_with_pose", "codes",
+                            "located", "with_covariance", "inside_95", "code_views", "decoded_views",    "mean_m",
+                            "sd_m",    "median_m",        "max_m"}));
   EXPECT_EQ(Keys(json["params"]), (std::vector<std::string>{"sensor.noise_sigma", "trajectory.altitude_m"}));
 }
 
@@ -267,11 +270,41 @@ TEST_F(SweepTrialTest, ARowPerSettingOnBlankFrames) {
     EXPECT_EQ(row.located, 0);
     EXPECT_EQ(row.with_covariance, 0);
     EXPECT_EQ(row.inside_95, 0);
+    EXPECT_GT(row.code_views, 0);  // the scene's codes were in view, and none decoded
+    EXPECT_EQ(row.decoded_views, 0);
     ASSERT_TRUE(row.world.has_value());  // the trial's world, as a run folder's manifest names it
     EXPECT_EQ(row.world->scene, scene.name);
     EXPECT_EQ(row.world->seed, trial.seed);
     EXPECT_EQ(row.world->frames, 3);
   }
+}
+
+CodeDetection CodeWithPayload(const std::string& payload) {
+  CodeDetection code;
+  code.payload = payload;
+  return code;
+}
+
+// The decode rate's counts: views of whole, facing codes, and those whose payload a frame's
+// detections hold (an unknown payload counts for nothing).
+TEST_F(SweepTrialTest, DecodedViewsCountThePayloadsOfCodesInView) {
+  const SweepConfig config = Config("scene_overrides:\n  frames: 3\ngrid:\n  sensor.noise_sigma: 1\n");
+  const Scene scene = ParseSceneYaml(TrialSceneYaml(config, MakeTrial(config, 0)), config.scene, 1);
+  std::vector<FrameDetections> frames(3);
+  for (int i = 0; i < 3; ++i) frames[i].timestamp_s = i / scene.fps;
+  const auto [views, none] = CountDecodedViews(scene, frames);
+  EXPECT_GE(views, 3);  // the ground code at least, in each frame
+  EXPECT_EQ(none, 0);
+  for (FrameDetections& frame : frames) {
+    for (const MarkerSpec& m : scene.markers) frame.codes.push_back(CodeWithPayload(m.payload));
+  }
+  EXPECT_EQ(CountDecodedViews(scene, frames), std::make_pair(views, views));
+  frames[1].codes.clear();
+  frames[1].codes.push_back(CodeWithPayload("YS1:I:NOT-IN-THE-SCENE"));
+  const auto [views_again, decoded] = CountDecodedViews(scene, frames);
+  EXPECT_EQ(views_again, views);
+  EXPECT_LT(decoded, views);
+  EXPECT_GT(decoded, 0);
 }
 
 TEST_F(SweepTrialTest, OnlyTheClassicalSegmenter) {
