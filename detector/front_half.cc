@@ -17,7 +17,10 @@ void FrontHalfOptions::Check() const {
   if (jobs < 0) throw OptionError("jobs", "= " + std::to_string(jobs) + ": must be 0 (all cores) or more");
 }
 
-FrameDetections DetectCodes(const Frame& frame, const Segmenter& segmenter) {
+namespace {
+
+// One pass of segment -> quads -> read over `frame`'s pixels.
+FrameDetections DetectInPixels(const Frame& frame, const Segmenter& segmenter) {
   FrameDetections detections;
   detections.frame_index = frame.index;
   detections.timestamp_s = frame.timestamp_s;
@@ -34,6 +37,21 @@ FrameDetections DetectCodes(const Frame& frame, const Segmenter& segmenter) {
     if (std::optional<CodeDetection> code = ReadCode(gray, quad)) detections.codes.push_back(std::move(*code));
   }
   return detections;
+}
+
+}  // namespace
+
+FrameDetections DetectCodes(const Frame& frame, const Segmenter& segmenter) {
+  FrameDetections detections = DetectInPixels(frame, segmenter);
+  if (!detections.codes.empty() || frame.image.empty()) return detections;
+  // Light-on-dark codes (printed inverted, or a screen) have finders no segmenter trained or
+  // tuned on printed codes finds, and ZXing-cpp 1.4 has no inverted mode: a frame where nothing
+  // decodes is searched once more in its negative. Frames with a code never pay for it.
+  Frame negative = frame;
+  negative.image = cv::Mat();  // its own pixels: the copy shares the frame's
+  cv::bitwise_not(frame.image, negative.image);
+  FrameDetections inverted = DetectInPixels(negative, segmenter);
+  return inverted.codes.empty() ? detections : inverted;
 }
 
 std::vector<FrameDetections> RunFrontHalf(FrameSource& source, const Segmenter& segmenter,

@@ -6,7 +6,8 @@
 
 namespace yardstick {
 
-// Segment -> fit quads -> rectify and decode -> orient -> data-zone points, for one frame.
+// Segment -> fit quads -> rectify and decode -> orient -> data-zone points, for one frame; a
+// frame where nothing decodes is searched again in its negative (light-on-dark codes).
 FrameDetections DetectCodes(const Frame& frame, const Segmenter& segmenter);
 
 struct FrontHalfOptions {

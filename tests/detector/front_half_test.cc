@@ -112,5 +112,32 @@ TEST(FrontHalfTest, FindsSeveralSmallCodesAndIgnoresClutter) {
   for (const std::string& p : payloads) EXPECT_TRUE(found.count(p)) << p;
 }
 
+// A light-on-dark code (a negative print, a screen) is found (here the classical search already
+// reads this clean one; real photos need the negative's search: realdata_test's qr-inv-*), with
+// keypoints as accurate as the same code printed normally; the frame is untouched.
+TEST(FrontHalfTest, ALightOnDarkCodeIsFoundInTheNegative) {
+  const std::string payload = "YS1:I:NEGATIVE-1";
+  const ClassicalSegmenter segmenter;
+  const std::vector<cv::Point2f> corners = {{300, 200}, {620, 240}, {600, 540}, {280, 520}};
+  const SyntheticView view = MakeView(payload, corners);
+  const FrameDetections normal = DetectCodes(view.frame, segmenter);
+  ASSERT_EQ(normal.codes.size(), 1u);
+  Frame negative = view.frame;
+  negative.image = 255 - view.frame.image;
+  const cv::Mat before = negative.image.clone();
+  const FrameDetections found = DetectCodes(negative, segmenter);
+  EXPECT_EQ(cv::norm(before, negative.image, cv::NORM_INF), 0.0);
+  ASSERT_EQ(found.codes.size(), 1u);
+  EXPECT_EQ(found.codes[0].payload, payload);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_LT((found.codes[0].datazone[i] - normal.codes[0].datazone[i]).norm(), 0.1) << i;
+    EXPECT_LT((found.codes[0].quad[i] - normal.codes[0].quad[i]).norm(), 2.0) << i;
+  }
+  // A frame with no code at all stays empty after both searches.
+  Frame blank = view.frame;
+  blank.image = cv::Mat(view.frame.image.size(), CV_8UC3, cv::Scalar(120, 120, 120));
+  EXPECT_TRUE(DetectCodes(blank, segmenter).codes.empty());
+}
+
 }  // namespace
 }  // namespace yardstick

@@ -32,9 +32,9 @@ namespace {
 
 // Today's counts of our front half per folder (docs/results/realdata.md); raise them as the
 // front half improves, never lower them to make a change pass.
-const std::map<std::string, int> kFloors = {{"qrcode-1", 8}, {"qrcode-2", 42}, {"qrcode-3", 15}};
+const std::map<std::string, int> kFloors = {{"qrcode-1", 8}, {"qrcode-2", 45}, {"qrcode-3", 15}};
 // The same with the shipped learned segmenter (trained on renders only: the sim-to-real check).
-const std::map<std::string, int> kLearnedFloors = {{"qrcode-1", 5}, {"qrcode-2", 28}, {"qrcode-3", 14}};
+const std::map<std::string, int> kLearnedFloors = {{"qrcode-1", 5}, {"qrcode-2", 29}, {"qrcode-3", 14}};
 
 struct Sample {
   fs::path image;
