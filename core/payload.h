@@ -20,7 +20,7 @@ struct GroundPayload {
   int64_t y_mm = 0;
   int64_t z_mm = 0;
   int yaw_deg = 0;    // 0-359, counter-clockwise from world +x
-  int side_mm = 200;  // 1-9999, the 29-module symbol without quiet zone
+  int side_mm = 200;  // 1-9999, the symbol (of any version) without quiet zone
 };
 
 // `YS1:I:<item>`: an inventory code; the item is 1-29 alphanumeric characters without ':'.

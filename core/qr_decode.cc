@@ -118,6 +118,7 @@ std::vector<DecodedQr> DecodeQrCodes(const cv::Mat& image, const QrDecodeOptions
     const ZXing::Position& pos = result.position();
     for (int i = 0; i < 4; ++i) qr.corners[i] = Eigen::Vector2d(pos[i].x, pos[i].y);
     qr.modules = CountQrModules(gray, qr.corners);
+    qr.mirrored = result.isMirrored();
     decoded.push_back(std::move(qr));
   }
   return decoded;

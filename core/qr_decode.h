@@ -20,6 +20,9 @@ struct DecodedQr {
   std::array<Eigen::Vector2d, 4> corners;
   // Modules per side, counted from the image (ZXing 1.4 reports no version); 0 if unknown.
   int modules = 0;
+  // Read mirrored (ZXing tries the transposed symbol when the upright one fails): a code seen
+  // in a mirror or a flipped image. `corners` then follow the image, not the symbol.
+  bool mirrored = false;
 };
 
 struct QrDecodeOptions {

@@ -242,6 +242,7 @@ std::optional<CodeDetection> ReadCode(const cv::Mat& gray, const ImageQuad& quad
   detection.payload = decoded[0].text;
   detection.version = (modules - 17) / 4;
   detection.ec_level = decoded[0].ec_level;
+  detection.mirrored = decoded[0].mirrored;
   std::array<cv::Point2f, 4> image_quad, sheet_quad;
   const std::array<Eigen::Vector2d, 4> sheet_corners = QuadCornersInSheet(modules);
   for (int i = 0; i < 4; ++i) {
@@ -273,7 +274,9 @@ std::optional<CodeDetection> ReadCode(const cv::Mat& gray, const ImageQuad& quad
   const cv::Point2d centre = ApplyHomography(image_from_sheet, cv::Point2d(modules / 2.0, modules / 2.0));
   detection.centre = Eigen::Vector2d(centre.x, centre.y);
   // The pattern-point sites are version 3's (detector/pattern_points.h).
-  if (options.locate_pattern_points && modules == kQrModules) {
+  // A mirrored symbol's modules lie transposed under this homography: its re-encoded colours
+  // would not match, and the back half uses none of its points anyway.
+  if (options.locate_pattern_points && modules == kQrModules && !detection.mirrored) {
     Eigen::Matrix3d h;
     for (int r = 0; r < 3; ++r) {
       for (int c = 0; c < 3; ++c) h(r, c) = image_from_sheet(r, c);

@@ -30,6 +30,10 @@ struct CodeDetection {
   // "Q", "H") of the decoded symbol; the paper's markers are 3 / H.
   int version = 3;
   std::string ec_level = "H";
+  // Read mirrored: seen in a mirror, through a window from behind, or in a flipped image. Its
+  // payload is reported, but what the camera sees is the code's mirror image, not the code: the
+  // back half places nothing with it (ClassifyCodes counts it apart).
+  bool mirrored = false;
   // approxPolyDP quad as the paper fits it: TL, TR, BR, BL.
   std::array<Eigen::Vector2d, 4> quad = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(),
                                          Eigen::Vector2d::Zero()};

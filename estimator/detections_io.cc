@@ -143,6 +143,7 @@ Json FrameDetectionsToJson(const FrameDetections& frame) {
     c["pattern_points"] = PatternPointsToJson(code.pattern_points);
     // Written only when not the paper's 3 / H, so files of version-3 flights keep their bytes.
     if (code.version != 3) c["version"] = code.version;
+    if (code.mirrored) c["mirrored"] = true;
     if (code.ec_level != "H") c["ec_level"] = code.ec_level;
     codes.push_back(std::move(c));
   }
@@ -214,6 +215,10 @@ FrameDetections FrameDetectionsFromJson(const Json& json, const std::string& whe
     // Optional: files written before pattern points existed have none.
     if (const auto it = c.find("pattern_points"); it != c.end()) {
       code.pattern_points = r.PatternPoints(*it, path + ".pattern_points", code.version);
+    }
+    if (const auto it = c.find("mirrored"); it != c.end()) {
+      if (!it->is_boolean()) r.Fail(path + ".mirrored", "is not true or false");
+      code.mirrored = it->get<bool>();
     }
     if (const auto it = c.find("ec_level"); it != c.end()) {
       code.ec_level = r.String(*it, path + ".ec_level");

@@ -96,6 +96,7 @@ Json EstimateToJson(const DetectionsHeader& header, const EstimatorOptions& opti
   summary["frames_with_pose"] = result.frames_with_pose;
   summary["payloads_outside_schema"] = result.payloads_outside_schema;
   summary["duplicate_detections"] = result.duplicate_detections;
+  if (result.mirrored_codes > 0) summary["mirrored_codes"] = result.mirrored_codes;  // absent: none
   summary["inventory_codes"] = result.inventory.size();
   summary["estimated"] = estimated;
   if (options.disambiguate_pose) {
@@ -124,6 +125,7 @@ Json EstimateToJson(const DetectionsHeader& header, const EstimatorOptions& opti
       frame["pnp_status"] = ToString(f.pose.pnp_status);
     }
     if (f.outside_schema > 0) frame["payloads_outside_schema"] = f.outside_schema;
+    if (f.mirrored > 0) frame["mirrored_codes"] = f.mirrored;
     Json codes = Json::array();
     for (const FrameCodeEstimate& c : f.codes) {
       Json code = Json::object();
@@ -257,6 +259,10 @@ std::string EstimateSummary(const EstimateResult& result, size_t frames, const s
   if (result.payloads_outside_schema > 0) {
     summary += "\n" + std::to_string(result.payloads_outside_schema) +
                " decoded payloads were outside the YS1 schema and ignored";
+  }
+  if (result.mirrored_codes > 0) {
+    summary += "\n" + std::to_string(result.mirrored_codes) +
+               " codes were read mirrored (a mirror or a flipped image) and not used";
   }
   return summary;
 }

@@ -41,7 +41,9 @@ PosedFrames PoseFrames(const std::vector<FrameDetections>& detections, const Cam
     out.frame_index = detections[f].frame_index;
     const ClassifiedCodes& codes = posed.classified[f];
     out.outside_schema = codes.outside_schema;
+    out.mirrored = codes.mirrored;
     posed.payloads_outside_schema += codes.outside_schema;
+    posed.mirrored_codes += codes.mirrored;
     posed.duplicate_detections += codes.duplicates;
     const bool counted = out.pose.status == FramePoseStatus::kOk;
     posed.frames_with_pose += counted;

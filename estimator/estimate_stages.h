@@ -39,6 +39,7 @@ struct PosedFrames {
   int frames_with_pose = 0;
   int payloads_outside_schema = 0;  // summed over frames
   int duplicate_detections = 0;
+  int mirrored_codes = 0;  // summed over frames
 };
 
 // Stage 1: each frame's codes classified and its drone pose solved from the ground code (frames

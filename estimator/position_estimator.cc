@@ -160,6 +160,7 @@ EstimateResult EstimatePositions(const DetectionsHeader& header, const std::vect
   result.frames_with_pose = posed.frames_with_pose;
   result.payloads_outside_schema = posed.payloads_outside_schema;
   result.duplicate_detections = posed.duplicate_detections;
+  result.mirrored_codes = posed.mirrored_codes;
 
   if (options.disambiguate_pose) {
     const DisambiguationCounts counts = DisambiguatePoses(result.frames);

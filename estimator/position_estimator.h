@@ -100,6 +100,7 @@ struct FrameEstimate {
   int frame_index = 0;
   FramePose pose;  // status, ground code used, T_world_camera, drone position
   int outside_schema = 0;
+  int mirrored = 0;                      // codes read mirrored, used for nothing
   std::vector<FrameCodeEstimate> codes;  // inventory codes, sorted by payload
 };
 
@@ -144,6 +145,7 @@ struct EstimateResult {
   int frames_with_pose = 0;
   int payloads_outside_schema = 0;  // summed over frames
   int duplicate_detections = 0;     // an inventory payload decoded twice in one frame
+  int mirrored_codes = 0;           // codes read mirrored (a mirror, a flipped image), summed over frames
   int frames_with_alternative = 0;  // IPPE gave a second pose (with disambiguation)
   int alternatives_chosen = 0;      // ... and the disambiguation took it over IPPE's best
   double pose_sigma_px = 0.0;       // pooled raw-pixel noise of the ground-code fits (covariances)

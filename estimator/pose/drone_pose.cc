@@ -51,6 +51,10 @@ ClassifiedCodes ClassifyCodes(const FrameDetections& frame) {
   std::map<std::string, ClassifiedCodes::Inventory> inventory;  // sorted by payload text
   for (int i = 0; i < static_cast<int>(frame.codes.size()); ++i) {
     const CodeDetection& code = frame.codes[i];
+    if (code.mirrored) {
+      ++out.mirrored;
+      continue;
+    }
     const PayloadParseResult parsed = ParsePayload(code.payload);
     if (!parsed.payload) {
       ++out.outside_schema;

@@ -37,6 +37,7 @@ struct ClassifiedCodes {
   // twice in a frame the larger one in the image is kept (ties: the first detected).
   std::vector<Inventory> inventory;
   int outside_schema = 0;  // payloads ParsePayload rejects
+  int mirrored = 0;        // codes read mirrored (CodeDetection::mirrored), used for nothing
   int duplicates = 0;      // inventory detections dropped as repeats of a payload in the frame
 };
 ClassifiedCodes ClassifyCodes(const FrameDetections& frame);

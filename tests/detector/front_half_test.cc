@@ -133,10 +133,30 @@ TEST(FrontHalfTest, ALightOnDarkCodeIsFoundInTheNegative) {
     EXPECT_LT((found.codes[0].datazone[i] - normal.codes[0].datazone[i]).norm(), 0.1) << i;
     EXPECT_LT((found.codes[0].quad[i] - normal.codes[0].quad[i]).norm(), 2.0) << i;
   }
+  EXPECT_FALSE(found.codes[0].mirrored);
   // A frame with no code at all stays empty after both searches.
   Frame blank = view.frame;
   blank.image = cv::Mat(view.frame.image.size(), CV_8UC3, cv::Scalar(120, 120, 120));
   EXPECT_TRUE(DetectCodes(blank, segmenter).codes.empty());
+}
+
+// A code seen in a mirror (the frame flipped left-right) is read, flagged mirrored, without
+// pattern points; the same code upright is not flagged.
+TEST(FrontHalfTest, AMirroredCodeIsReadAndFlagged) {
+  const std::string payload = "YS1:I:MIRROR-7";
+  const ClassicalSegmenter segmenter;
+  const SyntheticView view = MakeView(payload, {{300, 200}, {620, 240}, {600, 540}, {280, 520}});
+  const FrameDetections upright = DetectCodes(view.frame, segmenter);
+  ASSERT_EQ(upright.codes.size(), 1u);
+  EXPECT_FALSE(upright.codes[0].mirrored);
+  EXPECT_FALSE(upright.codes[0].pattern_points.empty());
+  Frame flipped = view.frame;
+  cv::flip(view.frame.image, flipped.image, 1);
+  const FrameDetections mirrored = DetectCodes(flipped, segmenter);
+  ASSERT_EQ(mirrored.codes.size(), 1u);
+  EXPECT_EQ(mirrored.codes[0].payload, payload);
+  EXPECT_TRUE(mirrored.codes[0].mirrored);
+  EXPECT_TRUE(mirrored.codes[0].pattern_points.empty());
 }
 
 }  // namespace

@@ -222,6 +222,16 @@ TEST(DetectionsIoTest, VersionAndEcLevelOnlyWhenNotThePapers) {
   ExpectInputError("version_range.jsonl", with("version", "41"), {"line 2", "codes[0].version"});
   ExpectInputError("version_text.jsonl", with("version", "\"7\""), {"line 2", "codes[0].version"});
   ExpectInputError("ec_level.jsonl", with("ec_level", "\"X\""), {"line 2", "codes[0].ec_level"});
+  // "mirrored" only when true, read back; anything but a boolean is named.
+  EXPECT_EQ(line.find("\"mirrored\""), std::string::npos) << line;
+  other.codes[0].mirrored = true;
+  const std::string mirrored = DumpJson(FrameDetectionsToJson(other), -1);
+  EXPECT_NE(mirrored.find("\"mirrored\":true"), std::string::npos) << mirrored;
+  WriteText(path, HeaderLine() + mirrored);
+  EXPECT_TRUE(ReadDetectionsFile(path).frames[0].codes[0].mirrored);
+  std::string bad = mirrored;
+  bad.replace(bad.find("\"mirrored\":true"), 15, "\"mirrored\":1");
+  ExpectInputError("mirrored.jsonl", HeaderLine() + bad, {"line 2", "codes[0].mirrored"});
 }
 
 TEST(DetectionsIoTest, NonFiniteNumbersAreNotWritten) {

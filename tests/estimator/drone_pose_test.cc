@@ -45,6 +45,23 @@ TEST(DronePoseTest, ClassifiesPayloads) {
   EXPECT_EQ(c.inventory[1].item, "B");
 }
 
+// A code read mirrored is the code's mirror image: counted, and neither a ground code for the
+// pose nor an inventory sighting, though its payload is valid.
+TEST(DronePoseTest, MirroredCodesAreCountedAndUsedForNothing) {
+  FrameDetections frame;
+  frame.codes = {Square("YS1:G:0:+0:+0:+0:0:200", 0, 0, 20), Square("YS1:I:A", 0, 0, 10),
+                 Square("YS1:G:1:+1000:+0:+0:0:200", 0, 0, 30), Square("YS1:I:B", 0, 0, 10)};
+  frame.codes[2].mirrored = true;
+  frame.codes[3].mirrored = true;
+  const ClassifiedCodes c = ClassifyCodes(frame);
+  EXPECT_EQ(c.mirrored, 2);
+  EXPECT_EQ(c.outside_schema, 0);
+  ASSERT_EQ(c.ground.size(), 1u);
+  EXPECT_EQ(c.ground[0].code, 0);
+  ASSERT_EQ(c.inventory.size(), 1u);
+  EXPECT_EQ(c.inventory[0].payload, "YS1:I:A");
+}
+
 TEST(DronePoseTest, WorldPoseThroughTheGroundPayload) {
   // A ground code at (1, -0.5, 0) turned 90 degrees: the drone's world pose comes out exactly.
   GroundPayload ground = testing::PaperGroundPayload();
