@@ -44,8 +44,8 @@ FrameDetections DetectInPixels(const Frame& frame, const Segmenter& segmenter) {
 FrameDetections DetectCodes(const Frame& frame, const Segmenter& segmenter) {
   FrameDetections detections = DetectInPixels(frame, segmenter);
   if (!detections.codes.empty() || frame.image.empty()) return detections;
-  // Light-on-dark codes (printed inverted, or a screen) have finders no segmenter trained or
-  // tuned on printed codes finds, and ZXing-cpp 1.4 has no inverted mode: a frame where nothing
+  // Light-on-dark codes (printed inverted, or a screen) are often missed by segmenters trained
+  // or tuned on printed codes, and ZXing-cpp 1.4 has no inverted mode: a frame where nothing
   // decodes is searched once more in its negative. Frames with a code never pay for it.
   Frame negative = frame;
   negative.image = cv::Mat();  // its own pixels: the copy shares the frame's

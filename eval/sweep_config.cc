@@ -20,7 +20,8 @@ namespace {
 
 // The index a path part names in a list of `size` items (ground_codes.0.version), or nothing.
 std::optional<size_t> ListIndex(const std::string& part, size_t size) {
-  if (part.empty() || part.size() > 6 || !std::all_of(part.begin(), part.end(), ::isdigit)) return std::nullopt;
+  const auto digit = [](unsigned char c) { return std::isdigit(c) != 0; };
+  if (part.empty() || part.size() > 6 || !std::all_of(part.begin(), part.end(), digit)) return std::nullopt;
   const size_t index = std::stoul(part);
   return index < size ? std::optional<size_t>(index) : std::nullopt;
 }
