@@ -12,6 +12,7 @@ add_library(yardstick_detector
   oracle_segmenter.cc
   pattern_points.cc
   quad_fit.cc
+  symbol_layout.cc
 )
 add_library(yardstick::detector ALIAS yardstick_detector)
 # OpenSSL's libcrypto: the SHA-256 of a model's ONNX file against its sidecar (onnx_segmenter).

@@ -100,25 +100,26 @@ cv::Point2d RefinePoint(const cv::Mat& gray, const cv::Matx33d& image_from_sheet
   return ApplyHomography(image_from_sheet, refined_sheet);
 }
 
-// The payload re-encoded, or null when it does not encode at version 3-H (not one of ours:
-// the locator then reads the data modules from the image). Encoding tries all eight masks
+// The payload re-encoded at the decoded version and level, or null when it does not encode
+// there (the locator then reads the data modules from the image). Encoding tries all eight masks
 // (0.15 ms, half the locator's cost), and the same codes are read frame after frame, so
 // symbols are kept; the cache is emptied when it grows past a few thousand payloads.
-std::shared_ptr<const QrSymbol> EncodedSymbol(const std::string& payload) {
+std::shared_ptr<const QrSymbol> EncodedSymbol(const std::string& payload, const QrSpec& spec) {
   static std::mutex mutex;
   static std::unordered_map<std::string, std::shared_ptr<const QrSymbol>> cache;
+  const std::string key = spec.Name() + "\n" + payload;
   {
     const std::lock_guard<std::mutex> lock(mutex);
-    if (const auto it = cache.find(payload); it != cache.end()) return it->second;
+    if (const auto it = cache.find(key); it != cache.end()) return it->second;
   }
   std::shared_ptr<const QrSymbol> symbol;
   try {
-    symbol = std::make_shared<const QrSymbol>(EncodeQrSymbol(payload));
+    symbol = std::make_shared<const QrSymbol>(EncodeQrSymbol(payload, spec));
   } catch (const InputError&) {
   }
   const std::lock_guard<std::mutex> lock(mutex);
   if (cache.size() >= 4096) cache.clear();
-  cache.emplace(payload, symbol);
+  cache.emplace(key, symbol);
   return symbol;
 }
 
@@ -273,16 +274,16 @@ std::optional<CodeDetection> ReadCode(const cv::Mat& gray, const ImageQuad& quad
   }
   const cv::Point2d centre = ApplyHomography(image_from_sheet, cv::Point2d(modules / 2.0, modules / 2.0));
   detection.centre = Eigen::Vector2d(centre.x, centre.y);
-  // The pattern-point sites are version 3's (detector/pattern_points.h).
   // A mirrored symbol's modules lie transposed under this homography: its re-encoded colours
   // would not match, and the back half uses none of its points anyway.
-  if (options.locate_pattern_points && modules == kQrModules && !detection.mirrored) {
+  if (options.locate_pattern_points && !detection.mirrored) {
     Eigen::Matrix3d h;
     for (int r = 0; r < 3; ++r) {
       for (int c = 0; c < 3; ++c) h(r, c) = image_from_sheet(r, c);
     }
-    const std::shared_ptr<const QrSymbol> symbol = EncodedSymbol(detection.payload);
-    detection.pattern_points = LocatePatternPoints(gray, h, options.pattern_points, symbol.get());
+    const QrSpec spec{detection.version, ParseQrEcLevel(detection.ec_level).value_or(QrEcLevel::kH)};
+    const std::shared_ptr<const QrSymbol> symbol = EncodedSymbol(detection.payload, spec);
+    detection.pattern_points = LocatePatternPoints(gray, h, options.pattern_points, symbol.get(), modules);
   }
   return detection;
 }

@@ -20,7 +20,8 @@ namespace yardstick {
 // Any version 1-40 (docs/design/estimator.md "Front half"): the quad is read as the paper's
 // 29-module symbol first, else at the size its timing patterns give; version 1 has no alignment
 // pattern, so its fourth data-zone point is the quad's bottom-right corner. Pattern points are
-// located for version 3 only. Returns nothing when the quad does not decode.
+// located on the decoded version's own layout (none for a mirrored code). Returns nothing when
+// the quad does not decode.
 struct CodeReaderOptions {
   bool locate_pattern_points = true;
   PatternPointOptions pattern_points;

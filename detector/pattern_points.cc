@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include <Eigen/Geometry>
 
@@ -11,40 +13,22 @@
 #include "core/error.h"
 #include "core/geometry.h"
 #include "core/qr_symbol.h"
+#include "detector/symbol_layout.h"
 
 namespace yardstick {
 namespace {
 
-constexpr int kN = kQrModules;
 constexpr int kMargin = 1;                  // quiet-zone modules kept around the symbol in the patch
-constexpr int kGrid = kN + 2 * kMargin;     // modules across the patch
 constexpr int kMaxRun = 7;                  // a grid line is fitted over at most this many modules each way
 constexpr int kMinSlopedRun = 3;            // shorter runs keep the homography's direction
 constexpr double kMaxNeighbourBias = 0.15;  // modules; a larger estimate means a bad fit, not blur
 
-enum Colour : int8_t { kUnknown = -1, kLight = 0, kDark = 1 };
+using Colour = ModuleColour;
+using enum ModuleColour;
 
-// Colour of module (c, r) that the standard fixes for every version 3 symbol (finders with their
-// separators, timing, alignment, the dark module; light in the quiet zone), or kUnknown.
-Colour FunctionColour(int c, int r) {
-  if (c < 0 || r < 0 || c >= kN || r >= kN) return kLight;
-  const auto finder = [](int dc, int dr) {
-    if (dc < 0 || dr < 0 || dc > 6 || dr > 6) return kLight;  // separator
-    return std::max(std::abs(dc - 3), std::abs(dr - 3)) == 2 ? kLight : kDark;
-  };
-  if (c <= 7 && r <= 7) return finder(c, r);
-  if (c >= kN - 8 && r <= 7) return finder(c - (kN - 7), r);
-  if (c <= 7 && r >= kN - 8) return finder(c, r - (kN - 7));
-  if (std::abs(c - 22) <= 2 && std::abs(r - 22) <= 2) {
-    return std::max(std::abs(c - 22), std::abs(r - 22)) == 1 ? kLight : kDark;
-  }
-  if (r == 6 && c >= 8 && c <= kN - 9) return c % 2 == 0 ? kDark : kLight;
-  if (c == 6 && r >= 8 && r <= kN - 9) return r % 2 == 0 ? kDark : kLight;
-  if (c == 8 && r == kN - 8) return kDark;  // the dark module at (8, 4V + 9)
-  return kUnknown;
-}
-
-std::vector<PatternPointSite> MakeSites() {
+std::vector<PatternPointSite> MakeSites(int modules) {
+  const SymbolLayout layout(modules);
+  const int n = modules;
   // Built in sheet coordinates (grid lines at integers), reported in module coordinates.
   std::vector<std::pair<Eigen::Vector2d, PatternPointKind>> sheet;
   const auto square = [&](double u0, double v0, double side, PatternPointKind kind) {
@@ -53,21 +37,31 @@ std::vector<PatternPointSite> MakeSites() {
     sheet.push_back({{u0 + side, v0 + side}, kind});
     sheet.push_back({{u0, v0 + side}, kind});
   };
-  for (const auto& [u, v] : std::array<std::pair<double, double>, 3>{{{0, 0}, {kN - 7, 0}, {0, kN - 7}}}) {
+  for (const auto& [u, v] : std::array<std::pair<double, double>, 3>{{{0, 0}, {n - 7, 0}, {0, n - 7}}}) {
     square(u, v, 7, PatternPointKind::kFinderOuter);
     square(u + 1, v + 1, 5, PatternPointKind::kFinderLight);
     square(u + 2, v + 2, 3, PatternPointKind::kFinderCentre);
   }
-  square(20, 20, 5, PatternPointKind::kAlignmentOuter);
-  square(21, 21, 3, PatternPointKind::kAlignmentLight);
-  square(22, 22, 1, PatternPointKind::kAlignmentCentre);
+  for (const auto& [c, r] : layout.alignments) {
+    square(c - 2, r - 2, 5, PatternPointKind::kAlignmentOuter);
+    square(c - 1, r - 1, 3, PatternPointKind::kAlignmentLight);
+    square(c, r, 1, PatternPointKind::kAlignmentCentre);
+  }
+  // Timing corners, but not those an alignment pattern on a timing line (version 7 on) has.
+  const size_t alignment_end = sheet.size();
+  const auto add_timing = [&](double u, double v) {
+    for (size_t k = 0; k < alignment_end; ++k) {
+      if (sheet[k].first == Eigen::Vector2d(u, v)) return;
+    }
+    sheet.push_back({{u, v}, PatternPointKind::kTiming});
+  };
   for (int v = 6; v <= 7; ++v) {
-    for (int u = 8; u <= kN - 8; ++u) sheet.push_back({{double(u), double(v)}, PatternPointKind::kTiming});
+    for (int u = 8; u <= n - 8; ++u) add_timing(u, v);
   }
   for (int u = 6; u <= 7; ++u) {
-    for (int v = 8; v <= kN - 8; ++v) sheet.push_back({{double(u), double(v)}, PatternPointKind::kTiming});
+    for (int v = 8; v <= n - 8; ++v) add_timing(u, v);
   }
-  sheet.push_back({{double(kN), double(kN)}, PatternPointKind::kSymbolCorner});
+  sheet.push_back({{double(n), double(n)}, PatternPointKind::kSymbolCorner});
   std::vector<PatternPointSite> sites;
   for (const auto& [p, kind] : sheet) sites.push_back({p - Eigen::Vector2d(0.5, 0.5), kind});
   return sites;
@@ -99,31 +93,46 @@ void Resample(const cv::Mat& gray, const Eigen::Matrix3d& image_from_dst, cv::Ma
   }
 }
 
+// A square of per-module values, row-major.
+template <typename T>
+class ModuleGrid {
+ public:
+  ModuleGrid(int size, T fill) : size_(size), cells_(static_cast<size_t>(size) * size, fill) {}
+  T& at(int j, int i) { return cells_[static_cast<size_t>(j) * size_ + i]; }
+  const T& at(int j, int i) const { return cells_[static_cast<size_t>(j) * size_ + i]; }
+
+ private:
+  int size_;
+  std::vector<T> cells_;
+};
+
 // The symbol resampled at `ppm` pixels per module into a patch with a kMargin-module border
 // (patch pixel x has its centre at sheet u = (x + 0.5) / ppm - kMargin), and every module's colour.
 class SymbolPatch {
  public:
   SymbolPatch(const cv::Mat& gray, const Eigen::Matrix3d& image_from_sheet, const PatternPointOptions& options,
-              const QrSymbol* symbol)
-      : ppm_(options.pixels_per_module) {
+              const QrSymbol* symbol, const SymbolLayout& layout)
+      : ppm_(options.pixels_per_module),
+        layout_(layout),
+        n_(layout.n),
+        grid_(layout.n + 2 * kMargin),
+        sampled_(grid_, 0),
+        inside_(grid_, 0),
+        colour_(grid_, kUnknown) {
     // Only the modules the sites' grid lines run through and the neighbours that tell their
     // bias are resampled: the finders with their separators and a module beyond, the alignment
-    // pattern with two rings of data around it, the timing strips with two rows either side, the
-    // bottom-right corner. Module ranges [c0, c1] x [r0, r1], inclusive.
+    // patterns with two rings of data around each, the timing strips with two rows either side,
+    // the bottom-right corner. Module ranges [c0, c1] x [r0, r1], inclusive.
     struct Region {
       int c0, c1, r0, r1;
     };
-    constexpr int e = kN - 1;
-    static constexpr std::array<Region, 7> kRegions = {{{-1, 8, -1, 8},
-                                                        {e - 8, e + 1, -1, 8},
-                                                        {-1, 8, e - 8, e + 1},
-                                                        {18, 26, 18, 26},
-                                                        {6, e - 6, 4, 8},
-                                                        {4, 8, 6, e - 6},
-                                                        {e - 2, e + 1, e - 2, e + 1}}};
-    const int side = kGrid * ppm_;
+    const int e = n_ - 1;
+    std::vector<Region> regions = {{-1, 8, -1, 8}, {e - 8, e + 1, -1, 8}, {-1, 8, e - 8, e + 1}};
+    for (const auto& [c, r] : layout.alignments) regions.push_back({c - 4, c + 4, r - 4, r + 4});
+    regions.insert(regions.end(), {{6, e - 6, 4, 8}, {4, 8, 6, e - 6}, {e - 2, e + 1, e - 2, e + 1}});
+    const int side = grid_ * ppm_;
     patch_ = cv::Mat::zeros(side, side, CV_32FC1);
-    for (const Region& region : kRegions) {
+    for (const Region& region : regions) {
       // Patch pixel (x, y) of the region has its centre at sheet ((x + 0.5) / ppm + c0, ...).
       Eigen::Matrix3d sheet_from_region;
       sheet_from_region << 1.0 / ppm_, 0, 0.5 / ppm_ + region.c0, 0, 1.0 / ppm_, 0.5 / ppm_ + region.r0, 0, 0, 1;
@@ -131,23 +140,23 @@ class SymbolPatch {
                           (region.c1 - region.c0 + 1) * ppm_, (region.r1 - region.r0 + 1) * ppm_);
       Resample(gray, image_from_sheet * sheet_from_region, patch_(rect));
       for (int r = region.r0; r <= region.r1; ++r) {
-        for (int c = region.c0; c <= region.c1; ++c) sampled_[r + kMargin][c + kMargin] = true;
+        for (int c = region.c0; c <= region.c1; ++c) sampled_.at(r + kMargin, c + kMargin) = 1;
       }
     }
     // A module is usable when its four corners lie inside the image, a pixel in from the edge
     // (bilinear sampling needs its neighbours).
-    std::array<std::array<bool, kGrid + 1>, kGrid + 1> corner_inside;
-    for (int j = 0; j <= kGrid; ++j) {
-      for (int i = 0; i <= kGrid; ++i) {
+    ModuleGrid<uint8_t> corner_inside(grid_ + 1, 0);
+    for (int j = 0; j <= grid_; ++j) {
+      for (int i = 0; i <= grid_; ++i) {
         const Eigen::Vector2d p = ApplyHomography(image_from_sheet, Eigen::Vector2d(i - kMargin, j - kMargin));
-        corner_inside[j][i] =
+        corner_inside.at(j, i) =
             p.allFinite() && p.x() >= 1.0 && p.y() >= 1.0 && p.x() <= gray.cols - 2.0 && p.y() <= gray.rows - 2.0;
       }
     }
-    for (int j = 0; j < kGrid; ++j) {
-      for (int i = 0; i < kGrid; ++i) {
-        inside_[j][i] = sampled_[j][i] && corner_inside[j][i] && corner_inside[j][i + 1] && corner_inside[j + 1][i] &&
-                        corner_inside[j + 1][i + 1];
+    for (int j = 0; j < grid_; ++j) {
+      for (int i = 0; i < grid_; ++i) {
+        inside_.at(j, i) = sampled_.at(j, i) && corner_inside.at(j, i) && corner_inside.at(j, i + 1) &&
+                           corner_inside.at(j + 1, i) && corner_inside.at(j + 1, i + 1);
       }
     }
     ClassifyModules(options.min_contrast, symbol);
@@ -156,18 +165,18 @@ class SymbolPatch {
   bool ok() const { return ok_; }
   int ppm() const { return ppm_; }
 
-  // Colour of module (c, r): symbol modules 0..28 and the border at -1 and 29, kUnknown when
+  // Colour of module (c, r): symbol modules 0..n-1 and the border at -1 and n, kUnknown when
   // unsure or outside the image.
   Colour colour(int c, int r) const {
-    if (c < -kMargin || r < -kMargin || c >= kN + kMargin || r >= kN + kMargin) return kUnknown;
-    return colour_[r + kMargin][c + kMargin];
+    if (c < -kMargin || r < -kMargin || c >= n_ + kMargin || r >= n_ + kMargin) return kUnknown;
+    return colour_.at(r + kMargin, c + kMargin);
   }
   // As colour(), but the quiet zone beyond the patch is light: only for telling whether an edge
   // has a neighbouring edge, never for measuring one.
   Colour neighbour_colour(int c, int r) const {
     const int q = kQuietZoneModules;
-    if (c < -q || r < -q || c >= kN + q || r >= kN + q) return kUnknown;
-    if (c < -kMargin || r < -kMargin || c >= kN + kMargin || r >= kN + kMargin) return kLight;
+    if (c < -q || r < -q || c >= n_ + q || r >= n_ + q) return kUnknown;
+    if (c < -kMargin || r < -kMargin || c >= n_ + kMargin || r >= n_ + kMargin) return kLight;
     return colour(c, r);
   }
 
@@ -218,23 +227,23 @@ class SymbolPatch {
 
   void ClassifyModules(double min_contrast, const QrSymbol* symbol) {
     // Mean grey level of the central half of each module.
-    std::array<std::array<float, kGrid>, kGrid> mean;
+    ModuleGrid<float> mean(grid_, 0.0f);
     const int w = std::max(1, ppm_ / 2), offset = ppm_ / 4;
     double dark_sum = 0.0, light_sum = 0.0;
     int darks = 0, lights = 0;
-    for (int j = 0; j < kGrid; ++j) {
-      for (int i = 0; i < kGrid; ++i) {
-        colour_[j][i] = kUnknown;
-        if (!inside_[j][i]) continue;
+    for (int j = 0; j < grid_; ++j) {
+      for (int i = 0; i < grid_; ++i) {
+        colour_.at(j, i) = kUnknown;
+        if (!inside_.at(j, i)) continue;
         float sum = 0.0f;
         for (int y = 0; y < w; ++y) {
           const float* row = patch_.ptr<float>(j * ppm_ + offset + y) + i * ppm_ + offset;
           for (int x = 0; x < w; ++x) sum += row[x];
         }
-        mean[j][i] = sum / (w * w);
-        const Colour fixed = FunctionColour(i - kMargin, j - kMargin);
-        if (fixed == kDark) dark_sum += mean[j][i], ++darks;
-        if (fixed == kLight) light_sum += mean[j][i], ++lights;
+        mean.at(j, i) = sum / (w * w);
+        const Colour fixed = FunctionColour(layout_, i - kMargin, j - kMargin);
+        if (fixed == kDark) dark_sum += mean.at(j, i), ++darks;
+        if (fixed == kLight) light_sum += mean.at(j, i), ++lights;
       }
     }
     if (darks < 20 || lights < 20) return;
@@ -247,14 +256,15 @@ class SymbolPatch {
     // decode) and nothing is trusted.
     const double mid = 0.5 * (dark_ + light_), margin = 0.2 * (light_ - dark_);
     int known = 0, contradicted = 0, data_seen = 0, data_contradicted = 0;
-    for (int j = 0; j < kGrid; ++j) {
-      for (int i = 0; i < kGrid; ++i) {
-        if (!inside_[j][i]) continue;
-        const Colour seen = mean[j][i] < mid - margin ? kDark : mean[j][i] > mid + margin ? kLight : kUnknown;
+    for (int j = 0; j < grid_; ++j) {
+      for (int i = 0; i < grid_; ++i) {
+        if (!inside_.at(j, i)) continue;
+        const float m = mean.at(j, i);
+        const Colour seen = m < mid - margin ? kDark : m > mid + margin ? kLight : kUnknown;
         const int c = i - kMargin, r = j - kMargin;
-        const Colour fixed = FunctionColour(c, r);
+        const Colour fixed = FunctionColour(layout_, c, r);
         if (fixed == kUnknown) {
-          colour_[j][i] = seen;
+          colour_.at(j, i) = seen;
           if (symbol && seen != kUnknown) {
             ++data_seen;
             if (seen != (symbol->IsDark(c, r) ? kDark : kLight)) ++data_contradicted;
@@ -262,7 +272,7 @@ class SymbolPatch {
         } else {
           ++known;
           if (seen != kUnknown && seen != fixed) ++contradicted;
-          colour_[j][i] = fixed;
+          colour_.at(j, i) = fixed;
         }
       }
     }
@@ -270,11 +280,11 @@ class SymbolPatch {
     // (a lone module blurred to grey, a light one between dark ones read dark), when it is the
     // symbol in the image: another encoder may have chosen another mask.
     if (symbol && data_seen >= 20 && data_contradicted <= data_seen / 50) {
-      for (int j = 0; j < kGrid; ++j) {
-        for (int i = 0; i < kGrid; ++i) {
+      for (int j = 0; j < grid_; ++j) {
+        for (int i = 0; i < grid_; ++i) {
           const int c = i - kMargin, r = j - kMargin;
-          if (!inside_[j][i] || FunctionColour(c, r) != kUnknown) continue;
-          colour_[j][i] = symbol->IsDark(c, r) ? kDark : kLight;
+          if (!inside_.at(j, i) || FunctionColour(layout_, c, r) != kUnknown) continue;
+          colour_.at(j, i) = symbol->IsDark(c, r) ? kDark : kLight;
         }
       }
     }
@@ -282,10 +292,12 @@ class SymbolPatch {
   }
 
   int ppm_;
+  const SymbolLayout& layout_;
+  int n_;     // modules per side
+  int grid_;  // modules across the patch, border included
   cv::Mat patch_;
-  std::array<std::array<bool, kGrid>, kGrid> sampled_{};
-  std::array<std::array<bool, kGrid>, kGrid> inside_{};
-  std::array<std::array<Colour, kGrid>, kGrid> colour_{};
+  ModuleGrid<uint8_t> sampled_, inside_;
+  ModuleGrid<Colour> colour_;
   double dark_ = 0.0, light_ = 0.0;
   bool ok_ = false;
 };
@@ -486,13 +498,22 @@ const char* PatternPointKindName(PatternPointKind kind) {
   return "?";
 }
 
-const std::vector<PatternPointSite>& PatternPointSites() {
-  static const std::vector<PatternPointSite> sites = MakeSites();
-  return sites;
+const std::vector<PatternPointSite>& PatternPointSites(int modules) {
+  static const std::array<std::vector<PatternPointSite>, kQrMaxVersion> sites = [] {
+    std::array<std::vector<PatternPointSite>, kQrMaxVersion> all;
+    for (int version = kQrMinVersion; version <= kQrMaxVersion; ++version)
+      all[version - 1] = MakeSites(17 + 4 * version);
+    return all;
+  }();
+  const int version = (modules - 17) / 4;
+  if (modules != 17 + 4 * version || version < kQrMinVersion || version > kQrMaxVersion) {
+    throw std::invalid_argument("PatternPointSites: " + std::to_string(modules) + " modules is no QR symbol");
+  }
+  return sites[version - 1];
 }
 
-std::optional<PatternPointKind> PatternPointKindOf(const Eigen::Vector2d& module) {
-  for (const PatternPointSite& site : PatternPointSites()) {
+std::optional<PatternPointKind> PatternPointKindOf(const Eigen::Vector2d& module, int modules) {
+  for (const PatternPointSite& site : PatternPointSites(modules)) {
     if ((site.module - module).squaredNorm() < 1e-12) return site.kind;
   }
   return std::nullopt;
@@ -516,15 +537,16 @@ void PatternPointOptions::Check() const {
 }
 
 std::vector<PatternPoint> LocatePatternPoints(const cv::Mat& gray, const Eigen::Matrix3d& image_from_sheet,
-                                              const PatternPointOptions& options, const QrSymbol* symbol) {
+                                              const PatternPointOptions& options, const QrSymbol* symbol, int modules) {
   options.Check();
   std::vector<PatternPoint> out;
   if (gray.empty() || gray.type() != CV_8UC1 || !image_from_sheet.allFinite()) return out;
-  if (symbol && symbol->modules != kN) symbol = nullptr;
-  const SymbolPatch patch(gray, image_from_sheet, options, symbol);
+  const std::vector<PatternPointSite>& sites = PatternPointSites(modules);
+  if (symbol && symbol->modules != modules) symbol = nullptr;
+  const SymbolLayout layout(modules);
+  const SymbolPatch patch(gray, image_from_sheet, options, symbol, layout);
   if (!patch.ok()) return out;
   GridLines lines(patch, options);
-  const std::vector<PatternPointSite>& sites = PatternPointSites();
   std::vector<std::array<int, 2>> site_runs(sites.size());
   for (size_t i = 0; i < sites.size(); ++i) {
     const int u = static_cast<int>(std::lround(sites[i].module.x() + 0.5));

@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include "core/qr_symbol.h"
 #include "estimator/detection.h"
 
 namespace cv {
@@ -30,20 +31,24 @@ enum class PatternPointKind {
   kAlignmentLight,   // its 3x3 light square
   kAlignmentCentre,  // its 1x1 dark centre
   kTiming,           // a corner on a timing pattern (needs the data modules beside it)
-  kSymbolCorner,     // the symbol's bottom-right corner, when module (28, 28) is dark
+  kSymbolCorner,     // the symbol's bottom-right corner, when module (n-1, n-1) is dark
 };
 inline constexpr int kPatternPointKinds = 8;
 const char* PatternPointKindName(PatternPointKind kind);
 
-// Every point the locator tries, in the order it reports them, with its kind. `module` as in
-// PatternPoint (module (c, r) centred at (c, r): corners at half-integers).
+// Every point the locator tries on a `modules`-module symbol (17 + 4 version; default the
+// paper's version 3), in the order it reports them, with its kind: the finders', each alignment
+// pattern's (none at version 1; several from version 7, timing corners they share counted
+// once), the timing patterns', the bottom-right corner. `module` as in PatternPoint (module
+// (c, r) centred at (c, r): corners at half-integers). std::invalid_argument for a size no QR
+// version has.
 struct PatternPointSite {
   Eigen::Vector2d module;
   PatternPointKind kind;
 };
-const std::vector<PatternPointSite>& PatternPointSites();
+const std::vector<PatternPointSite>& PatternPointSites(int modules = kQrModules);
 // The kind of a site, or nothing when `module` is not one.
-std::optional<PatternPointKind> PatternPointKindOf(const Eigen::Vector2d& module);
+std::optional<PatternPointKind> PatternPointKindOf(const Eigen::Vector2d& module, int modules = kQrModules);
 
 struct PatternPointOptions {
   int pixels_per_module = 6;           // of the rectified patch the edges are found in
@@ -60,8 +65,9 @@ struct PatternPointOptions {
 // image. Returns the points found, in PatternPointSites() order; a point that cannot be
 // located reliably (no contrast, a neighbouring module of unsure colour, its support partly
 // outside the image, a poor line fit, moved too far) is left out.
+// `modules`: the symbol's size (a version's 17 + 4 version).
 std::vector<PatternPoint> LocatePatternPoints(const cv::Mat& gray, const Eigen::Matrix3d& image_from_sheet,
-                                              const PatternPointOptions& options = {},
-                                              const QrSymbol* symbol = nullptr);
+                                              const PatternPointOptions& options = {}, const QrSymbol* symbol = nullptr,
+                                              int modules = kQrModules);
 
 }  // namespace yardstick

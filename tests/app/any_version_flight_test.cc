@@ -1,7 +1,8 @@
 // Flights past codes printed at QR versions 2, 4 and 6 (issue #17), end to end: render, the
 // front half on the oracle masks, the back half with the detected version's geometry, score.
 // The oracle geometry check of the paper's codes (estimate_cli_test) must hold for each:
-// `--sensor off`, oracle segmenter, IPPE on the data zone, every error under 1 cm.
+// `--sensor off`, oracle segmenter, IPPE on the data zone, every error under 1 cm; and the
+// version's own pattern points locate every code under 2 mm.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -84,6 +85,7 @@ TEST_P(AnyVersionFlightTest, OracleGeometryHoldsAtEveryVersion) {
     const Json frame = Json::parse(line);
     for (const Json& code : frame["codes"]) {
       EXPECT_EQ(code.value("version", 3), printed.version) << code["payload"];
+      EXPECT_GE(code["pattern_points"].size(), 40u) << code["payload"];  // every version has them
       ++decoded;
     }
   }
@@ -97,6 +99,21 @@ TEST_P(AnyVersionFlightTest, OracleGeometryHoldsAtEveryVersion) {
   for (const Json& code : scores["per_code"]) {
     ASSERT_EQ(code["status"], "ok") << code["payload"];
     EXPECT_LT(code["error_m"].get<double>(), 0.01) << code["payload"];
+  }
+  // The pattern points of the version's own layout: a tenth of the data zone's error (measured
+  // 0.02-0.17 mm against 0.4-1.2 mm), every code under 2 mm.
+  const fs::path patterns = root_ / "patterns.json", patterns_score = root_ / "patterns_score.json";
+  ASSERT_EQ(RunYardstick("estimate --quiet --from-detections " + detections.string() +
+                         " --keypoints patterns --pnp ippe --out " + patterns.string()),
+            0);
+  ASSERT_EQ(RunYardstick("eval score --run " + run.string() + " --estimate " + patterns.string() + " --out " +
+                         patterns_score.string()),
+            0);
+  const Json with_patterns = ReadJsonFile(patterns_score);
+  EXPECT_EQ(with_patterns["located"].get<int>(), 3);
+  for (const Json& code : with_patterns["per_code"]) {
+    ASSERT_EQ(code["status"], "ok") << code["payload"];
+    EXPECT_LT(code["error_m"].get<double>(), 0.002) << code["payload"];
   }
 }
 

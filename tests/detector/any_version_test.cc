@@ -4,13 +4,18 @@
 #include <gtest/gtest.h>
 #include <qrencode.h>
 
+#include <cmath>
 #include <memory>
+#include <set>
+#include <stdexcept>
 #include <string>
 
 #include <opencv2/imgproc.hpp>
 
 #include "detector/classical_segmenter.h"
 #include "detector/front_half.h"
+#include "detector/pattern_points.h"
+#include "detector/symbol_layout.h"
 
 namespace yardstick {
 namespace {
@@ -88,8 +93,63 @@ TEST(AnyVersionTest, DecodesVersionAndLevelWithDataZoneOnTheWarp) {
     const cv::Point2d centre = Apply(image_from_sheet, n / 2.0, n / 2.0);
     EXPECT_NEAR(code.centre.x(), centre.x, 1.0) << "version " << c.version;
     EXPECT_NEAR(code.centre.y(), centre.y, 1.0) << "version " << c.version;
-    EXPECT_TRUE(code.pattern_points.empty()) << "pattern points are version 3's";
+    // Pattern points of any version: most of its sites, each where the warp puts its corner
+    // (module coordinates (c, r) centred on the module: sheet (c + 0.5, r + 0.5)), at every site
+    // kind the version has (alignment patterns from version 2, several from 7).
+    const std::vector<PatternPointSite>& sites = PatternPointSites(n);
+    EXPECT_GT(code.pattern_points.size(), sites.size() * 6 / 10) << "version " << c.version;
+    std::set<PatternPointKind> kinds;
+    for (const PatternPoint& p : code.pattern_points) {
+      const cv::Point2d truth_px = Apply(image_from_sheet, p.module.x() + 0.5, p.module.y() + 0.5);
+      EXPECT_LT(std::hypot(p.pixel.x() - truth_px.x, p.pixel.y() - truth_px.y), 0.25)
+          << "version " << c.version << " module " << p.module.transpose();
+      const std::optional<PatternPointKind> kind = PatternPointKindOf(p.module, n);
+      ASSERT_TRUE(kind.has_value()) << p.module.transpose();
+      kinds.insert(*kind);
+    }
+    EXPECT_EQ(kinds.count(PatternPointKind::kAlignmentCentre), c.version == 1 ? 0u : 1u) << "version " << c.version;
+    EXPECT_EQ(kinds.count(PatternPointKind::kFinderCentre), 1u) << "version " << c.version;
+    EXPECT_EQ(kinds.count(PatternPointKind::kTiming), 1u) << "version " << c.version;
   }
+}
+
+// Alignment pattern centres as ISO/IEC 18004 Annex E tabulates them.
+TEST(AnyVersionTest, AlignmentCoordinatesAreTheStandardsTable) {
+  EXPECT_TRUE(AlignmentCoordinates(1).empty());
+  EXPECT_EQ(AlignmentCoordinates(2), (std::vector<int>{6, 18}));
+  EXPECT_EQ(AlignmentCoordinates(3), (std::vector<int>{6, 22}));
+  EXPECT_EQ(AlignmentCoordinates(6), (std::vector<int>{6, 34}));
+  EXPECT_EQ(AlignmentCoordinates(7), (std::vector<int>{6, 22, 38}));
+  EXPECT_EQ(AlignmentCoordinates(14), (std::vector<int>{6, 26, 46, 66}));
+  EXPECT_EQ(AlignmentCoordinates(32), (std::vector<int>{6, 34, 60, 86, 112, 138}));
+  EXPECT_EQ(AlignmentCoordinates(36), (std::vector<int>{6, 24, 50, 76, 102, 128, 154}));
+  EXPECT_EQ(AlignmentCoordinates(40), (std::vector<int>{6, 30, 58, 86, 114, 142, 170}));
+  EXPECT_EQ(SymbolLayout(29).alignments, (std::vector<std::array<int, 2>>{{22, 22}}));
+  EXPECT_EQ(SymbolLayout(45).alignments.size(), 6u);  // 3 x 3 less the three under finders
+}
+
+// The sites follow ISO/IEC 18004's layout: version 3 keeps its sites in the order it always had
+// (the paper's codes' pattern points are unchanged); version 7 has six alignment patterns (two on
+// the timing lines, whose centre squares' corners are timing corners too, counted once),
+// version 1 none.
+TEST(AnyVersionTest, PatternPointSitesFollowTheVersionsLayout) {
+  const auto count = [](int modules, PatternPointKind kind) {
+    int k = 0;
+    for (const PatternPointSite& s : PatternPointSites(modules)) k += s.kind == kind;
+    return k;
+  };
+  EXPECT_EQ(&PatternPointSites(), &PatternPointSites(29));
+  EXPECT_EQ(count(21, PatternPointKind::kAlignmentCentre), 0);
+  EXPECT_EQ(count(29, PatternPointKind::kAlignmentCentre), 4);
+  EXPECT_EQ(PatternPointSites(29)[36].module, Eigen::Vector2d(19.5, 19.5));  // alignment 5x5, top-left
+  EXPECT_EQ(count(45, PatternPointKind::kAlignmentCentre), 6 * 4);
+  EXPECT_EQ(count(29, PatternPointKind::kTiming), 2 * 2 * (29 - 15));
+  // Version 7 (45 modules): alignments at 6, 22, 38; (22, 6) and (6, 22) sit on the timing lines.
+  EXPECT_EQ(count(45, PatternPointKind::kTiming), 2 * 2 * (45 - 15) - 2 * 4);
+  std::set<std::pair<double, double>> unique;
+  for (const PatternPointSite& s : PatternPointSites(45)) unique.insert({s.module.x(), s.module.y()});
+  EXPECT_EQ(unique.size(), PatternPointSites(45).size());
+  EXPECT_THROW(PatternPointSites(30), std::invalid_argument);
 }
 
 // A screenshot of a code cropped at its edge: no quiet zone, the symbol filling the image, a
