@@ -57,13 +57,29 @@ class AnyVersionFlightTest : public ::testing::TestWithParam<Printed> {
     fs::create_directories(root_);
   }
   void TearDown() override { fs::remove_all(root_); }
+
+  // Scores `estimate` against `run`'s truth: all three inventory codes located, each within
+  // `max_error_m`.
+  void ExpectEveryCodeWithin(const fs::path& run, const fs::path& estimate, double max_error_m) {
+    const fs::path score = root_ / (estimate.stem().string() + "_score.json");
+    ASSERT_EQ(RunYardstick("eval score --run " + run.string() + " --estimate " + estimate.string() + " --out " +
+                           score.string()),
+              0);
+    const Json scores = ReadJsonFile(score);
+    EXPECT_EQ(scores["located"].get<int>(), 3);
+    for (const Json& code : scores["per_code"]) {
+      ASSERT_EQ(code["status"], "ok") << code["payload"];
+      EXPECT_LT(code["error_m"].get<double>(), max_error_m) << code["payload"];
+    }
+  }
+
   fs::path root_;
 };
 
 TEST_P(AnyVersionFlightTest, OracleGeometryHoldsAtEveryVersion) {
   const Printed printed = GetParam();
   const fs::path scene = root_ / "scene.yaml", run = root_ / "run", estimate = root_ / "estimate.json",
-                 detections = root_ / "detections.jsonl", score = root_ / "score.json";
+                 detections = root_ / "detections.jsonl";
   std::ofstream(scene) << SceneText(printed);
   const CliResult rendered =
       RunYardstickOutput("render --quiet --scene " + scene.string() + " --sensor off --seed 1 --out " + run.string());
@@ -91,30 +107,14 @@ TEST_P(AnyVersionFlightTest, OracleGeometryHoldsAtEveryVersion) {
   }
   EXPECT_GT(decoded, 12);  // the ground code in most of the 12 frames, and inventory codes
 
-  ASSERT_EQ(RunYardstick("eval score --run " + run.string() + " --estimate " + estimate.string() + " --out " +
-                         score.string()),
-            0);
-  const Json scores = ReadJsonFile(score);
-  EXPECT_EQ(scores["located"].get<int>(), 3);
-  for (const Json& code : scores["per_code"]) {
-    ASSERT_EQ(code["status"], "ok") << code["payload"];
-    EXPECT_LT(code["error_m"].get<double>(), 0.01) << code["payload"];
-  }
+  ExpectEveryCodeWithin(run, estimate, 0.01);
   // The pattern points of the version's own layout: a tenth of the data zone's error (measured
   // 0.02-0.17 mm against 0.4-1.2 mm), every code under 2 mm.
-  const fs::path patterns = root_ / "patterns.json", patterns_score = root_ / "patterns_score.json";
+  const fs::path patterns = root_ / "patterns.json";
   ASSERT_EQ(RunYardstick("estimate --quiet --from-detections " + detections.string() +
                          " --keypoints patterns --pnp ippe --out " + patterns.string()),
             0);
-  ASSERT_EQ(RunYardstick("eval score --run " + run.string() + " --estimate " + patterns.string() + " --out " +
-                         patterns_score.string()),
-            0);
-  const Json with_patterns = ReadJsonFile(patterns_score);
-  EXPECT_EQ(with_patterns["located"].get<int>(), 3);
-  for (const Json& code : with_patterns["per_code"]) {
-    ASSERT_EQ(code["status"], "ok") << code["payload"];
-    EXPECT_LT(code["error_m"].get<double>(), 0.002) << code["payload"];
-  }
+  ExpectEveryCodeWithin(run, patterns, 0.002);
 }
 
 INSTANTIATE_TEST_SUITE_P(Versions, AnyVersionFlightTest,
