@@ -6,12 +6,11 @@
 #include <optional>
 #include <string>
 
-#include <opencv2/core/utils/logger.hpp>
-
 #include "app/command.h"
 #include "app/option_flags.h"
 #include "core/error.h"
 #include "core/option_error.h"
+#include "core/process_settings.h"
 #include "yardstick/version.h"
 
 namespace {
@@ -30,9 +29,7 @@ std::string CommandPath(const CLI::App& app) {
 
 int main(int argc, char** argv) {
   using namespace yardstick;
-  // Our messages name the file and field; OpenCV's own log lines (backend probing for a video
-  // it cannot open, say) would only bury them.
-  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+  ApplyProcessSettings();  // before any thread: OpenCV silent, images reuse heap pages
   CLI::App app{
       "yardstick: a test bench for drone-based 3D localisation of inventory through QR codes\n"
       "(Yoon, Kim, Youn and Rhee, Appl. Sci. 2023, 13, 10830).",

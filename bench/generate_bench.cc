@@ -5,10 +5,12 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "core/process_settings.h"
 #include "generator/dataset_writer.h"
 
 int main(int argc, char** argv) {
   using namespace yardstick;
+  ApplyProcessSettings();
   const int images = argc > 1 ? std::atoi(argv[1]) : 600;
   const int jobs = argc > 2 ? std::atoi(argv[2]) : 2;
   const std::filesystem::path out =

@@ -16,6 +16,7 @@ add_library(yardstick_core
   parallel_for.cc
   payload.cc
   pose.cc
+  process_settings.cc
   progress.cc
   qr_decode.cc
   qr_raster.cc

@@ -7,12 +7,14 @@
 #include <string>
 
 #include "core/parallel_for.h"
+#include "core/process_settings.h"
 #include "detector/frame_sources.h"
 #include "detector/front_half.h"
 #include "detector/segmenter.h"
 
 int main(int argc, char** argv) {
   using namespace yardstick;
+  ApplyProcessSettings();
   if (argc < 2) {
     std::fprintf(stderr, "usage: front_half_bench RUN_DIR [FRAMES=120] [JOBS=2] [SEGMENTER=classical]\n");
     return 2;
