@@ -9,17 +9,11 @@ add_executable(yardstick
 )
 target_link_libraries(yardstick PRIVATE
   yardstick::core yardstick::generator yardstick::detector yardstick::estimator yardstick::eval yardstick::train CLI11::CLI11)
-# `render` needs the render pipeline (scene model + sensor model); the OSMesa backend is linked
-# when renderer/gl provides it.
-if(TARGET yardstick::render_pipeline)
-  target_sources(yardstick PRIVATE render_command.cc)
-  target_link_libraries(yardstick PRIVATE yardstick::renderer yardstick::render_pipeline)
+# `render` and `sweep` need the render pipeline (scene and sensor models) and a GL backend.
+if(TARGET yardstick::render_pipeline AND TARGET yardstick::renderer_gl)
+  target_sources(yardstick PRIVATE render_command.cc sweep_command.cc)
+  target_link_libraries(yardstick PRIVATE yardstick::renderer yardstick::render_pipeline yardstick::renderer_gl)
   target_compile_definitions(yardstick PRIVATE YARDSTICK_HAVE_RENDER=1)
-  if(TARGET yardstick::renderer_gl)
-    target_sources(yardstick PRIVATE sweep_command.cc)
-    target_link_libraries(yardstick PRIVATE yardstick::renderer_gl)
-    target_compile_definitions(yardstick PRIVATE YARDSTICK_HAVE_GL=1)
-  endif()
 endif()
 if(YARDSTICK_BUILD_TRAINING)
   target_compile_definitions(yardstick PRIVATE YARDSTICK_HAVE_TRAINING=1

@@ -19,8 +19,6 @@ void RegisterCheckCommand(CLI::App& app, CommandAction& action);
 void RegisterTrainCommand(CLI::App& app, CommandAction& action);
 #if YARDSTICK_HAVE_RENDER
 void RegisterRenderCommand(CLI::App& app, CommandAction& action);
-#endif
-#if YARDSTICK_HAVE_GL
 void RegisterSweepCommand(CLI::App& app, CommandAction& action);
 #endif
 

@@ -40,8 +40,6 @@ int main(int argc, char** argv) {
   RegisterGenerateCommand(app, action);
 #if YARDSTICK_HAVE_RENDER
   RegisterRenderCommand(app, action);
-#endif
-#if YARDSTICK_HAVE_GL
   RegisterSweepCommand(app, action);
 #endif
   RegisterEstimateCommand(app, action);

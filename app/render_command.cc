@@ -11,12 +11,9 @@
 #include "core/error.h"
 #include "core/flag_text.h"
 #include "core/output_guard.h"
+#include "renderer/frame_renderer.h"
 #include "renderer/render_pipeline.h"
 #include "renderer/scene_yaml.h"
-
-#if YARDSTICK_HAVE_GL
-#include "renderer/frame_renderer.h"
-#endif
 
 namespace fs = std::filesystem;
 
@@ -24,7 +21,7 @@ namespace yardstick {
 namespace {
 
 struct RenderFlags {
-  std::string scene, out, sensor = "on", format = "png";
+  std::string scene, out, sensor = "on", format = "png", backend = "osmesa";
   uint64_t seed = 0;
   bool seed_given = false, no_video = false;
   RenderRunOptions options;
@@ -50,16 +47,12 @@ int RunRender(RenderFlags& flags) {
                         {"layout_seed", scene.layout_seed}, {"layout_seed_fixed", scene.layout_seed_fixed},
                         {"frames", options.frames},         {"sensor", flags.sensor},
                         {"depth", options.folder.depth},    {"video", options.folder.video},
-                        {"format", flags.format},           {"strict", options.strict}};
+                        {"format", flags.format},           {"strict", options.strict},
+                        {"backend", flags.backend}};
   CheckOutputDirectory(options.folder.out, options.folder.overwrite, "--out");
   CheckOutputsApart({{"--out", flags.out}}, {{"--scene", scene_path}});
-#if YARDSTICK_HAVE_GL
-  const RendererFactory factory = [](const Scene& s) { return MakeOsmesaRenderer(s); };
-#else
-  const RendererFactory factory = [](const Scene&) -> std::unique_ptr<FrameRenderer> {
-    throw std::runtime_error("this build has no OSMesa backend (renderer/gl)");
-  };
-#endif
+  const RenderBackend backend = flags.backend == "egl" ? RenderBackend::kEgl : RenderBackend::kOsmesa;
+  const RendererFactory factory = [backend](const Scene& s) { return MakeGlRenderer(s, backend); };
   const RenderRunSummary summary = RenderRun(scene, factory, options);
   for (const std::string& warning : summary.warnings) std::fprintf(stderr, "yardstick: warning: %s\n", warning.c_str());
   std::printf(
@@ -99,6 +92,9 @@ void RegisterRenderCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("--format", flags->format, "Frame files: png (lossless) or jpg")
       ->capture_default_str()
       ->check(CLI::IsMember({"png", "jpg"}));
+  cmd->add_option("--backend", flags->backend, "osmesa (llvmpipe), or egl: a GPU where one is, else llvmpipe")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"osmesa", "egl"}));
   cmd->add_flag("--strict", options.strict, "Exit 2 when no frame shows a ground code");
   cmd->add_flag("--overwrite", options.folder.overwrite,
                 "Replace an existing --out folder once the new one is complete");

@@ -39,7 +39,16 @@ class FrameRenderer {
   }
 };
 
-// Offscreen OpenGL through OSMesa (llvmpipe). Throws InputError when an asset cannot be loaded.
+// Where the OpenGL backend draws (docs/design/renderer-backend.md). Both give the same ground
+// truth; on llvmpipe, the same pixels.
+enum class RenderBackend {
+  kOsmesa,  // OSMesa: Mesa's llvmpipe on the CPU, no display, no device (the default)
+  kEgl,     // EGL without a display: a GPU where a driver has one (headless NVIDIA), else llvmpipe
+};
+
+// Offscreen OpenGL through `backend`. Throws InputError when an asset cannot be loaded,
+// std::runtime_error when the backend cannot make a context.
+std::unique_ptr<FrameRenderer> MakeGlRenderer(const Scene& scene, RenderBackend backend);
 std::unique_ptr<FrameRenderer> MakeOsmesaRenderer(const Scene& scene);
 
 }  // namespace yardstick

@@ -12,6 +12,7 @@ PACKAGES=(
   libeigen3-dev
   libqrencode-dev
   libosmesa6-dev
+  libegl-dev libegl-mesa0  # render --backend egl: glvnd's libEGL, Mesa's surfaceless EGL on llvmpipe
   libassimp-dev
   libopenimageio-dev openimageio-tools
   libceres-dev

@@ -1,5 +1,5 @@
 // render_bench [--scene FILE] [--frames N] [--subframes S] [--size PX] [--sample DIR] [--render-only] [--no-shadows]
-//              [--field-sensor]
+//              [--field-sensor] [--glibc-malloc] [--backend osmesa|egl]
 //
 // Frames per second of the OSMesa renderer for a paper_yard-like scene built in code (one
 // ground code at the origin, 50 inventory objects with a code each, 50 more boxes), on an orbit
@@ -10,6 +10,8 @@
 // --field-sensor times "render + sensor + PNG" with and without the field sensor
 // (docs/field-model.md sections 6-7: raw-space noise, depth-dependent defocus with its depth
 // render, auto exposure), frame by frame alternately in one run, and prints both and their ratio.
+// --backend egl draws through EGL (gl_context.h) instead of OSMesa. --glibc-malloc leaves glibc's allocator at its
+// defaults (no ApplyProcessSettings), to time what the allocator settings buy in a run beside one without it.
 
 #include <algorithm>
 #include <chrono>
@@ -28,6 +30,8 @@
 
 #include "core/geometry.h"
 #include "core/image_io.h"
+#include "core/parallel_for.h"
+#include "core/process_settings.h"
 #include "core/rng.h"
 #include "renderer/frame_renderer.h"
 #include "renderer/scene.h"
@@ -148,6 +152,27 @@ Timing Time(int frames, const std::function<void(int)>& work) {
   return timing;
 }
 
+// Per frame, for work done `batch` frames at a time (frames [first, first + count)).
+Timing TimeBatches(int frames, int batch, const std::function<void(int, int)>& work) {
+  work(0, batch);  // warm-up, as Time
+  const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
+  Timing timing;
+  timing.best_s = 1e9;
+  int done = 0;
+  for (int first = 1; first <= frames; first += batch) {
+    const int count = std::min(batch, frames + 1 - first);
+    const auto batch_start = std::chrono::steady_clock::now();
+    work(first, count);
+    timing.best_s = std::min(
+        timing.best_s, std::chrono::duration<double>(std::chrono::steady_clock::now() - batch_start).count() / count);
+    done += count;
+  }
+  timing.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / done;
+  timing.cpu_s = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC / done;
+  return timing;
+}
+
 void Print(const char* what, const Timing& t) {
   std::printf("%-40s %7.2f ms/frame %6.1f frames/s | best frame %7.2f ms | CPU %7.2f ms/frame\n", what, 1e3 * t.wall_s,
               1.0 / t.wall_s, 1e3 * t.best_s, 1e3 * t.cpu_s);
@@ -160,8 +185,9 @@ int main(int argc, char** argv) {
   using namespace yardstick;
   int frames = 60, subframes = 4, size = 1440;
   std::filesystem::path sample;
-  bool render_only = false, shadows = true, field_sensor = false;
+  bool render_only = false, shadows = true, field_sensor = false, default_malloc = false;
   std::filesystem::path scene_file;
+  RenderBackend backend = RenderBackend::kOsmesa;
   for (int i = 1; i < argc; i += 2) {
     std::string flag = argv[i];
     if (flag == "--render-only" || flag == "--no-shadows") {
@@ -169,8 +195,8 @@ int main(int argc, char** argv) {
       --i;
       continue;
     }
-    if (flag == "--field-sensor") {
-      field_sensor = true;
+    if (flag == "--field-sensor" || flag == "--glibc-malloc") {
+      (flag == "--field-sensor" ? field_sensor : default_malloc) = true;
       --i;
       continue;
     }
@@ -185,13 +211,16 @@ int main(int argc, char** argv) {
       sample = argv[i + 1];
     else if (flag == "--scene")
       scene_file = argv[i + 1];
+    else if (flag == "--backend" && (std::string(argv[i + 1]) == "osmesa" || std::string(argv[i + 1]) == "egl"))
+      backend = std::string(argv[i + 1]) == "egl" ? RenderBackend::kEgl : RenderBackend::kOsmesa;
     else {
       std::fprintf(stderr,
                    "usage: render_bench [--scene FILE] [--frames N] [--subframes S] [--size PX] [--sample DIR] "
-                   "[--render-only] [--no-shadows] [--field-sensor]\n");
+                   "[--render-only] [--no-shadows] [--field-sensor] [--glibc-malloc] [--backend osmesa|egl]\n");
       return 2;
     }
   }
+  if (!default_malloc) ApplyProcessSettings();
   Scene scene = PaperYardLikeScene(size);
   std::function<Pose(double)> pose_at = OrbitPose;
   SensorSpec spec;
@@ -212,7 +241,7 @@ int main(int argc, char** argv) {
   scene.lighting.shadows = scene.lighting.shadows && shadows;
   spec.motion_blur_subframes = subframes;
   const auto setup_start = std::chrono::steady_clock::now();
-  auto renderer = MakeOsmesaRenderer(scene);
+  auto renderer = MakeGlRenderer(scene, backend);
   const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - setup_start).count();
   const double dt = 1.0 / scene.fps;
   const SensorModel sensor(spec, scene.camera, 3);
@@ -273,6 +302,38 @@ int main(int argc, char** argv) {
           EncodePng(sensor.ApplyToImage(view.image, i));
           EncodePng(sensor.DistortLabels(view.instance_mask));
         }));
+  {
+    // Where the sequential figure goes, one step at a time on one frame.
+    const RenderedView view = renderer->Render(pose_at(0.0), false);
+    const cv::Mat sensed = sensor.ApplyToImage(view.image, 1);
+    const cv::Mat labels = sensor.DistortLabels(view.instance_mask);
+    Print("  of which: sensor model (image)", Time(frames, [&](int i) { sensor.ApplyToImage(view.image, i); }));
+    Print("  of which: PNG of the image", Time(frames, [&](int) { EncodePng(sensed); }));
+    Print("  of which: mask distortion", Time(frames, [&](int) { sensor.DistortLabels(view.instance_mask); }));
+    Print("  of which: PNG of the mask", Time(frames, [&](int) { EncodePng(labels); }));
+  }
+  {
+    // What `render` does by default (--jobs 0): a backend per thread, frames side by side.
+    const int threads = ThreadCount(0);
+    PerThread<FrameRenderer> renderers([&] { return MakeGlRenderer(scene, backend); });
+    const ParallelOptions parallel{.num_threads = threads, .min_items_per_thread = 1};
+    ParallelFor(static_cast<size_t>(threads), parallel, [&](size_t) { renderers.Local(); });  // set-up untimed
+    const std::string at_once = ", " + std::to_string(threads) + " frames at once";
+    Print(("render (colour + mask)" + at_once).c_str(), TimeBatches(frames, threads, [&](int first, int count) {
+            ParallelFor(static_cast<size_t>(count), parallel, [&](size_t k) {
+              renderers.Local().Render(pose_at((first + static_cast<int>(k)) * dt), false);
+            });
+          }));
+    Print(("render + sensor + PNG" + at_once).c_str(), TimeBatches(frames, threads, [&](int first, int count) {
+            ParallelFor(static_cast<size_t>(count), parallel, [&](size_t k) {
+              const int i = first + static_cast<int>(k);
+              const RenderedView view = renderers.Local().Render(pose_at(i * dt), false);
+              EncodePng(sensor.ApplyToImage(view.image, i));
+              EncodePng(sensor.DistortLabels(view.instance_mask));
+            });
+          }));
+    ParallelFor(static_cast<size_t>(threads), parallel, [&](size_t) { renderers.ReleaseLocal(); });
+  }
   const std::filesystem::path video = std::filesystem::temp_directory_path() / "render_bench.mp4";
   {
     cv::VideoWriter writer(video.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), 30.0,

@@ -1,6 +1,6 @@
 #include "renderer/gl/gl_program.h"
 
-#include <GL/glext.h>
+#include "renderer/gl/gl_api.h"
 
 #include <stdexcept>
 #include <vector>

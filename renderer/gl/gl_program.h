@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include <GL/gl.h>
+#include "renderer/gl/gl_api.h"
 
 namespace yardstick {
 

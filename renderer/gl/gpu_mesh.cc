@@ -1,6 +1,6 @@
 #include "renderer/gl/gpu_mesh.h"
 
-#include <GL/glext.h>
+#include "renderer/gl/gl_api.h"
 
 #include <algorithm>
 

@@ -2,9 +2,9 @@
 
 #include <vector>
 
-#include <GL/gl.h>
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
+#include "renderer/gl/gl_api.h"
 
 #include "renderer/gl/mesh_loader.h"
 

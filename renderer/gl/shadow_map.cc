@@ -1,6 +1,6 @@
 #include "renderer/gl/shadow_map.h"
 
-#include <GL/glext.h>
+#include "renderer/gl/gl_api.h"
 
 #include <Eigen/Geometry>
 
@@ -71,7 +71,7 @@ ShadowMapTarget CreateShadowMapTarget(int size) {
   glDrawBuffer(GL_NONE);
   glReadBuffer(GL_NONE);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-    throw std::runtime_error("OSMesa: shadow-map framebuffer incomplete");
+    throw std::runtime_error("GL: shadow-map framebuffer incomplete");
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   return target;

@@ -2,8 +2,8 @@
 
 #include <vector>
 
-#include <GL/gl.h>
 #include <Eigen/Core>
+#include "renderer/gl/gl_api.h"
 
 namespace yardstick {
 

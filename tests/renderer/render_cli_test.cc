@@ -74,6 +74,37 @@ TEST_F(RenderCliTest, RendersTheSmallSceneTwiceIdentically) {
   EXPECT_EQ(manifest["status"], "ok");
 }
 
+// --backend egl on two worker threads, held to Mesa's EGL on llvmpipe (also where a GPU is):
+// the same run folder as OSMesa on one, byte for byte, and a clean exit (oneTBB's workers that
+// had held an EGL context once aborted at process exit).
+TEST_F(RenderCliTest, EglBackendWritesWhatOsmesaWrites) {
+  std::string output;
+  ASSERT_EQ(RunCli("render --scene " + kScene + " --out " + (dir_ / "osmesa").string() + " --seed 3 --quiet --jobs 1",
+                   &output),
+            0)
+      << output;
+  ::setenv("__EGL_VENDOR_LIBRARY_FILENAMES", "/usr/share/glvnd/egl_vendor.d/50_mesa.json", 1);
+  ::setenv("LIBGL_ALWAYS_SOFTWARE", "1", 1);
+  ASSERT_EQ(RunCli("render --scene " + kScene + " --out " + (dir_ / "egl").string() +
+                       " --seed 3 --quiet --jobs 2 --backend egl",
+                   &output),
+            0)
+      << output;
+  ::unsetenv("__EGL_VENDOR_LIBRARY_FILENAMES");
+  ::unsetenv("LIBGL_ALWAYS_SOFTWARE");
+  for (const char* file : {"frames/000000.png", "frames/000011.png", "masks/000011.png", "frames.jsonl", "markers.json",
+                           "groundtruth.txt", "camera.yaml", "video.mp4"}) {
+    std::ifstream a(dir_ / "osmesa" / file, std::ios::binary), b(dir_ / "egl" / file, std::ios::binary);
+    std::stringstream sa, sb;
+    sa << a.rdbuf();
+    sb << b.rdbuf();
+    EXPECT_FALSE(sa.str().empty()) << file;
+    EXPECT_EQ(sa.str(), sb.str()) << file;
+  }
+  EXPECT_EQ(ReadJsonFile(dir_ / "egl" / "manifest.json")["parameters"]["backend"], "egl");
+  EXPECT_EQ(RunCli("render --scene " + kScene + " --out " + (dir_ / "x").string() + " --backend vulkan"), 2);
+}
+
 TEST_F(RenderCliTest, BadSceneExitsTwoAndWritesNothing) {
   std::ofstream(dir_ / "bad.yaml") << "name: bad\ncamera: {width: -5}\ntrajectory: {type: line}\n";
   std::string output;

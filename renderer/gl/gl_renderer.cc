@@ -1,8 +1,5 @@
-// The OSMesa backend of FrameRenderer: draws a static Scene (ground, meshes, markers) from any
-// camera pose into an offscreen framebuffer and reads back colour, instance mask and depth.
-
-#include <GL/gl.h>
-#include <GL/glext.h>
+// The OpenGL backends of FrameRenderer (OSMesa, EGL: gl_context.h): draws a static Scene (ground, meshes, markers) from
+// any camera pose into an offscreen framebuffer and reads back colour, instance mask and depth.
 
 #include <algorithm>
 #include <array>
@@ -20,13 +17,14 @@
 
 #include "core/qr_symbol.h"
 #include "renderer/frame_renderer.h"
+#include "renderer/gl/gl_api.h"
+#include "renderer/gl/gl_context.h"
 #include "renderer/gl/gl_program.h"
 #include "renderer/gl/gl_projection.h"
 #include "renderer/gl/gpu_mesh.h"
 #include "renderer/gl/ground_texture.h"
 #include "renderer/gl/marker_texture.h"
 #include "renderer/gl/mesh_loader.h"
-#include "renderer/gl/osmesa_context.h"
 #include "renderer/gl/shaders.h"
 #include "renderer/gl/shadow_map.h"
 #include "renderer/scene.h"
@@ -158,10 +156,10 @@ BoundingSphere SphereAround(const std::vector<Eigen::Vector3d>& points) {
   return sphere;
 }
 
-class OsmesaRenderer final : public FrameRenderer {
+class GlRenderer final : public FrameRenderer {
  public:
-  explicit OsmesaRenderer(const Scene& scene);
-  ~OsmesaRenderer() override;
+  GlRenderer(const Scene& scene, std::unique_ptr<GlContext> context);
+  ~GlRenderer() override;
   RenderedView Render(const Pose& T_world_camera, bool with_depth) override;
   RenderedView RenderRows(const Pose& T_world_camera, bool with_depth, int first_row, int last_row) override;
 
@@ -176,9 +174,8 @@ class OsmesaRenderer final : public FrameRenderer {
 
   CameraModel camera_;  // what is drawn: the scene camera's ideal (pinhole) canvas
   LightingSpec lighting_;
-  OsmesaContext context_;
+  std::unique_ptr<GlContext> context_;
   float anisotropy_ = 1.0f;
-  PFNGLCLIPCONTROLPROC clip_control_ = nullptr;
   std::vector<int> draw_order_;
 
   SurfaceProgram ground_program_, object_program_, marker_program_;
@@ -209,10 +206,10 @@ class OsmesaRenderer final : public FrameRenderer {
 
 // With lens distortion the backend draws the larger ideal canvas (renderer/sensor/ideal_canvas.h),
 // so the sensor model's distortion finds a source for every camera pixel.
-OsmesaRenderer::OsmesaRenderer(const Scene& scene) : camera_(IdealCanvas(scene.camera)), lighting_(scene.lighting) {
+GlRenderer::GlRenderer(const Scene& scene, std::unique_ptr<GlContext> context)
+    : camera_(IdealCanvas(scene.camera)), lighting_(scene.lighting), context_(std::move(context)) {
   scene.camera.Check();
-  // Core in GL 4.5, yet libOSMesa does not export it.
-  clip_control_ = reinterpret_cast<PFNGLCLIPCONTROLPROC>(OsmesaContext::GetProcAddress("glClipControl"));
+  context_->MakeCurrent();
   if (HasExtension("GL_ARB_texture_filter_anisotropic") || HasExtension("GL_EXT_texture_filter_anisotropic")) {
     glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY, &anisotropy_);
   }
@@ -242,12 +239,13 @@ OsmesaRenderer::OsmesaRenderer(const Scene& scene) : camera_(IdealCanvas(scene.c
   CreateFramebuffer();
   LoadScene(scene);
   if (shadows_) DrawShadowMap();
-  if (glGetError() != GL_NO_ERROR) throw std::runtime_error("OSMesa: GL error while setting up the scene");
+  if (glGetError() != GL_NO_ERROR)
+    throw std::runtime_error(std::string(context_->backend()) + ": GL error while setting up the scene");
 }
 
-OsmesaRenderer::~OsmesaRenderer() {
+GlRenderer::~GlRenderer() {
   try {
-    context_.MakeCurrent();
+    context_->MakeCurrent();
   } catch (...) {
     return;  // the context is destroyed with everything in it anyway
   }
@@ -272,7 +270,7 @@ OsmesaRenderer::~OsmesaRenderer() {
   }
 }
 
-void OsmesaRenderer::CreateFramebuffer() {
+void GlRenderer::CreateFramebuffer() {
   const int w = camera_.width, h = camera_.height;
   const auto make = [&](GLenum format) {
     GLuint buffer = 0;
@@ -292,11 +290,11 @@ void OsmesaRenderer::CreateFramebuffer() {
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT2, GL_RENDERBUFFER, depth_colour_buffer_);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_buffer_);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-    throw std::runtime_error("OSMesa: render framebuffer incomplete");
+    throw std::runtime_error(std::string(context_->backend()) + ": render framebuffer incomplete");
   }
 }
 
-void OsmesaRenderer::LoadScene(const Scene& scene) {
+void GlRenderer::LoadScene(const Scene& scene) {
   // Ground: one quad; texture coordinates in tiles, scaled in the shader by u_uv_scale.
   const float e = static_cast<float>(scene.ground.half_extent_m);
   const std::vector<float> ground_vertices = {-e, -e, 0, 0, 0, 1, -e, -e, e,  -e, 0, 0, 0, 1, e,  -e,
@@ -383,10 +381,10 @@ void OsmesaRenderer::LoadScene(const Scene& scene) {
   }
 }
 
-void OsmesaRenderer::DrawShadowMap() {
+void GlRenderer::DrawShadowMap() {
   glBindFramebuffer(GL_FRAMEBUFFER, shadow_map_.framebuffer);
   glViewport(0, 0, shadow_map_.size, shadow_map_.size);
-  clip_control_(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+  glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glClearDepth(1.0);
@@ -410,7 +408,7 @@ void OsmesaRenderer::DrawShadowMap() {
   glFinish();
 }
 
-void OsmesaRenderer::SetCommonUniforms(const SurfaceProgram& p) const {
+void GlRenderer::SetCommonUniforms(const SurfaceProgram& p) const {
   glUseProgram(p.program);
   const Eigen::Vector3f to_sun = (-lighting_.sun_direction_world.normalized()).cast<float>();
   glUniform3f(p.to_sun, to_sun.x(), to_sun.y(), to_sun.z());
@@ -423,9 +421,9 @@ void OsmesaRenderer::SetCommonUniforms(const SurfaceProgram& p) const {
   glUniform2f(p.uv_scale, 1.0f, 1.0f);
 }
 
-void OsmesaRenderer::SetTransformUniforms(const SurfaceProgram& p, const Eigen::Matrix4d& clip_from_world,
-                                          const Eigen::Matrix4d& camera_from_world,
-                                          const Eigen::Matrix4d& world_from_model) const {
+void GlRenderer::SetTransformUniforms(const SurfaceProgram& p, const Eigen::Matrix4d& clip_from_world,
+                                      const Eigen::Matrix4d& camera_from_world,
+                                      const Eigen::Matrix4d& world_from_model) const {
   // Products in double: only the final, camera-relative matrices meet float precision.
   SetMatrix4(p.clip_from_model, clip_from_world * world_from_model);
   const Eigen::Vector4f z_row = (camera_from_world * world_from_model).row(2).transpose().cast<float>();
@@ -434,13 +432,13 @@ void OsmesaRenderer::SetTransformUniforms(const SurfaceProgram& p, const Eigen::
   SetMatrix3(p.world_normal_from_model, world_from_model.topLeftCorner<3, 3>().inverse().transpose());
 }
 
-RenderedView OsmesaRenderer::Render(const Pose& T_world_camera, bool with_depth) {
+RenderedView GlRenderer::Render(const Pose& T_world_camera, bool with_depth) {
   return Draw(T_world_camera, with_depth, 0, camera_.height);
 }
 
-RenderedView OsmesaRenderer::RenderRows(const Pose& T_world_camera, bool with_depth, int first_row, int last_row) {
+RenderedView GlRenderer::RenderRows(const Pose& T_world_camera, bool with_depth, int first_row, int last_row) {
   if (first_row < 0 || last_row > camera_.height || first_row >= last_row) {
-    throw std::invalid_argument("OsmesaRenderer::RenderRows: rows [" + std::to_string(first_row) + ", " +
+    throw std::invalid_argument("GlRenderer::RenderRows: rows [" + std::to_string(first_row) + ", " +
                                 std::to_string(last_row) + ") outside the image");
   }
   return Draw(T_world_camera, with_depth, first_row, last_row);
@@ -448,8 +446,8 @@ RenderedView OsmesaRenderer::RenderRows(const Pose& T_world_camera, bool with_de
 
 // Window row j is image row j (gl_projection.h), so a row range is a scissor box; clears and
 // fragments outside it are skipped, those inside come out as in the full image.
-RenderedView OsmesaRenderer::Draw(const Pose& T_world_camera, bool with_depth, int first_row, int last_row) {
-  context_.MakeCurrent();
+RenderedView GlRenderer::Draw(const Pose& T_world_camera, bool with_depth, int first_row, int last_row) {
+  context_->MakeCurrent();
   const int w = camera_.width, h = last_row - first_row;
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
   glViewport(0, 0, w, camera_.height);
@@ -468,7 +466,7 @@ RenderedView OsmesaRenderer::Draw(const Pose& T_world_camera, bool with_depth, i
   glClearBufferfv(GL_COLOR, 0, sky_bgra);
   glClearBufferuiv(GL_COLOR, 1, no_marker);
   if (with_depth) glClearBufferfv(GL_COLOR, 2, far);
-  clip_control_(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+  glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_GREATER);  // reversed Z
   glDepthMask(GL_TRUE);
@@ -571,15 +569,20 @@ RenderedView OsmesaRenderer::Draw(const Pose& T_world_camera, bool with_depth, i
   }
   if (banded) glDisable(GL_SCISSOR_TEST);
   if (const GLenum error = glGetError(); error != GL_NO_ERROR) {
-    throw std::runtime_error("OSMesa: GL error " + std::to_string(error) + " while rendering");
+    throw std::runtime_error(std::string(context_->backend()) + ": GL error " + std::to_string(error) +
+                             " while rendering");
   }
   return view;
 }
 
 }  // namespace
 
+std::unique_ptr<FrameRenderer> MakeGlRenderer(const Scene& scene, RenderBackend backend) {
+  return std::make_unique<GlRenderer>(scene, backend == RenderBackend::kEgl ? MakeEglContext() : MakeOsmesaContext());
+}
+
 std::unique_ptr<FrameRenderer> MakeOsmesaRenderer(const Scene& scene) {
-  return std::make_unique<OsmesaRenderer>(scene);
+  return MakeGlRenderer(scene, RenderBackend::kOsmesa);
 }
 
 }  // namespace yardstick

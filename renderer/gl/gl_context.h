@@ -1,0 +1,28 @@
+#pragma once
+
+#include <memory>
+
+namespace yardstick {
+
+// An OpenGL 4.5 core-profile context for offscreen rendering: drawing goes to framebuffer
+// objects, so a context needs no window or surface. A context is current on one thread at a
+// time: call MakeCurrent() on the thread that is about to issue GL calls; it also makes this
+// context's entry points those that renderer/gl's gl* calls reach (gl_api.h).
+class GlContext {
+ public:
+  virtual ~GlContext() = default;
+  virtual void MakeCurrent() = 0;
+  // "OSMesa" or "EGL", for messages.
+  virtual const char* backend() const = 0;
+};
+
+// OSMesa: Mesa's llvmpipe rasteriser on the CPU. Throws std::runtime_error when OSMesa cannot
+// make a 4.5 core context.
+std::unique_ptr<GlContext> MakeOsmesaContext();
+
+// EGL without a display server: the first EGL device (EGL_EXT_platform_device: a GPU where a
+// driver has one, else Mesa's software device on llvmpipe), or YARDSTICK_EGL_DEVICE=N's, else
+// Mesa's surfaceless platform. Throws std::runtime_error naming what failed.
+std::unique_ptr<GlContext> MakeEglContext();
+
+}  // namespace yardstick
