@@ -38,7 +38,7 @@ inline void ParallelFor(size_t n, int num_threads, const std::function<void(size
 }
 
 // State a loop body keeps per thread across ParallelFor calls, built on first use by the thread
-// that asks: the render pipeline's backends, since an OSMesa context is current on one thread.
+// that asks: the render pipeline's backends, since a GL context is current on one thread.
 // What ReleaseLocal does not release goes with this object, on the thread that destroys it.
 template <typename T>
 class PerThread {

@@ -223,7 +223,7 @@ RenderRunSummary RenderRun(const Scene& scene, const RendererFactory& factory, c
       throw;
     }
   } else {
-    // Each worker thread owns a backend (OSMesa contexts are per thread); frames are written
+    // Each worker thread owns a backend (a GL context is current on one thread); frames are written
     // in order after each chunk, so the output does not depend on the thread count.
     PerThread<FrameRenderer> renderers([&] { return factory(scene); });
     const ParallelOptions parallel{.num_threads = jobs, .min_items_per_thread = 1};

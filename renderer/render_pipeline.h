@@ -25,7 +25,7 @@ namespace yardstick {
 
 class VideoCodec;
 
-// Makes a backend for one thread (each OSMesa context belongs to one thread).
+// Makes a backend for one thread (a GL context is current on one thread at a time).
 using RendererFactory = std::function<std::unique_ptr<FrameRenderer>(const Scene&)>;
 
 struct RenderedFrame {

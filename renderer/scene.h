@@ -2,7 +2,7 @@
 
 // The scene model: a scene file resolved into plain data (camera, markers, objects, lights,
 // trajectory, sensor settings). Ground truth and tests use it without a GL context; the
-// OSMesa backend (osmesa_renderer.h) only draws it.
+// GL backends (renderer/gl, frame_renderer.h) only draw it.
 
 #include <cstdint>
 #include <filesystem>
