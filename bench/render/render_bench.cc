@@ -1,5 +1,5 @@
 // render_bench [--scene FILE] [--frames N] [--subframes S] [--size PX] [--sample DIR] [--render-only] [--no-shadows]
-//              [--field-sensor] [--glibc-malloc] [--backend osmesa|egl]
+//              [--field-sensor] [--backend osmesa|egl]
 //
 // Frames per second of the OSMesa renderer for a paper_yard-like scene built in code (one
 // ground code at the origin, 50 inventory objects with a code each, 50 more boxes), on an orbit
@@ -10,8 +10,9 @@
 // --field-sensor times "render + sensor + PNG" with and without the field sensor
 // (docs/field-model.md sections 6-7: raw-space noise, depth-dependent defocus with its depth
 // render, auto exposure), frame by frame alternately in one run, and prints both and their ratio.
-// --backend egl draws through EGL (gl_context.h) instead of OSMesa. --glibc-malloc leaves glibc's allocator at its
-// defaults (no ApplyProcessSettings), to time what the allocator settings buy in a run beside one without it.
+// --backend egl draws through EGL (gl_context.h) instead of OSMesa. The full run times render +
+// sensor + PNG first with glibc's default allocator, as every run did before ApplyProcessSettings
+// (core/process_settings.h), then applies it and times everything.
 
 #include <algorithm>
 #include <chrono>
@@ -185,7 +186,7 @@ int main(int argc, char** argv) {
   using namespace yardstick;
   int frames = 60, subframes = 4, size = 1440;
   std::filesystem::path sample;
-  bool render_only = false, shadows = true, field_sensor = false, default_malloc = false;
+  bool render_only = false, shadows = true, field_sensor = false;
   std::filesystem::path scene_file;
   RenderBackend backend = RenderBackend::kOsmesa;
   for (int i = 1; i < argc; i += 2) {
@@ -195,8 +196,8 @@ int main(int argc, char** argv) {
       --i;
       continue;
     }
-    if (flag == "--field-sensor" || flag == "--glibc-malloc") {
-      (flag == "--field-sensor" ? field_sensor : default_malloc) = true;
+    if (flag == "--field-sensor") {
+      field_sensor = true;
       --i;
       continue;
     }
@@ -216,11 +217,12 @@ int main(int argc, char** argv) {
     else {
       std::fprintf(stderr,
                    "usage: render_bench [--scene FILE] [--frames N] [--subframes S] [--size PX] [--sample DIR] "
-                   "[--render-only] [--no-shadows] [--field-sensor] [--glibc-malloc] [--backend osmesa|egl]\n");
+                   "[--render-only] [--no-shadows] [--field-sensor] [--backend osmesa|egl]\n");
       return 2;
     }
   }
-  if (!default_malloc) ApplyProcessSettings();
+  const bool full_run = !render_only && !field_sensor;
+  if (!full_run) ApplyProcessSettings();
   Scene scene = PaperYardLikeScene(size);
   std::function<Pose(double)> pose_at = OrbitPose;
   SensorSpec spec;
@@ -295,13 +297,32 @@ int main(int argc, char** argv) {
     Print("render (colour + mask)", Time(frames, [&](int i) { renderer->Render(pose_at(i * dt), false); }));
     return 0;
   }
+  // render + sensor + PNG of frame i, one after the other on the calling thread.
+  const auto render_sensor_png = [&](FrameRenderer& r, int i) {
+    const RenderedView view = r.Render(pose_at(i * dt), false);
+    EncodePng(sensor.ApplyToImage(view.image, i));
+    EncodePng(sensor.DistortLabels(view.instance_mask));
+  };
+  // What `render` does by default (--jobs 0): a backend per thread, frames side by side.
+  const int threads = ThreadCount(0);
+  PerThread<FrameRenderer> renderers([&] { return MakeGlRenderer(scene, backend); });
+  const ParallelOptions parallel{.num_threads = threads, .min_items_per_thread = 1};
+  ParallelFor(static_cast<size_t>(threads), parallel, [&](size_t) { renderers.Local(); });  // set-up untimed
+  const std::string at_once = ", " + std::to_string(threads) + " frames at once";
+  const auto side_by_side = [&](const std::function<void(FrameRenderer&, int)>& work) {
+    return TimeBatches(frames, threads, [&](int first, int count) {
+      ParallelFor(static_cast<size_t>(count), parallel,
+                  [&](size_t k) { work(renderers.Local(), first + static_cast<int>(k)); });
+    });
+  };
+  std::printf("with glibc's default allocator (before ApplyProcessSettings):\n");
+  Print("  render + sensor + PNG (image, mask)", Time(frames, [&](int i) { render_sensor_png(*renderer, i); }));
+  Print(("  render + sensor + PNG" + at_once).c_str(), side_by_side(render_sensor_png));
+  ApplyProcessSettings();
+  std::printf("with ApplyProcessSettings (every yardstick process):\n");
   Print("render (colour + mask)", Time(frames, [&](int i) { renderer->Render(pose_at(i * dt), false); }));
   Print("render + depth", Time(frames, [&](int i) { renderer->Render(pose_at(i * dt), true); }));
-  Print("render + sensor + PNG (image, mask)", Time(frames, [&](int i) {
-          const RenderedView view = renderer->Render(pose_at(i * dt), false);
-          EncodePng(sensor.ApplyToImage(view.image, i));
-          EncodePng(sensor.DistortLabels(view.instance_mask));
-        }));
+  Print("render + sensor + PNG (image, mask)", Time(frames, [&](int i) { render_sensor_png(*renderer, i); }));
   {
     // Where the sequential figure goes, one step at a time on one frame.
     const RenderedView view = renderer->Render(pose_at(0.0), false);
@@ -312,28 +333,10 @@ int main(int argc, char** argv) {
     Print("  of which: mask distortion", Time(frames, [&](int) { sensor.DistortLabels(view.instance_mask); }));
     Print("  of which: PNG of the mask", Time(frames, [&](int) { EncodePng(labels); }));
   }
-  {
-    // What `render` does by default (--jobs 0): a backend per thread, frames side by side.
-    const int threads = ThreadCount(0);
-    PerThread<FrameRenderer> renderers([&] { return MakeGlRenderer(scene, backend); });
-    const ParallelOptions parallel{.num_threads = threads, .min_items_per_thread = 1};
-    ParallelFor(static_cast<size_t>(threads), parallel, [&](size_t) { renderers.Local(); });  // set-up untimed
-    const std::string at_once = ", " + std::to_string(threads) + " frames at once";
-    Print(("render (colour + mask)" + at_once).c_str(), TimeBatches(frames, threads, [&](int first, int count) {
-            ParallelFor(static_cast<size_t>(count), parallel, [&](size_t k) {
-              renderers.Local().Render(pose_at((first + static_cast<int>(k)) * dt), false);
-            });
-          }));
-    Print(("render + sensor + PNG" + at_once).c_str(), TimeBatches(frames, threads, [&](int first, int count) {
-            ParallelFor(static_cast<size_t>(count), parallel, [&](size_t k) {
-              const int i = first + static_cast<int>(k);
-              const RenderedView view = renderers.Local().Render(pose_at(i * dt), false);
-              EncodePng(sensor.ApplyToImage(view.image, i));
-              EncodePng(sensor.DistortLabels(view.instance_mask));
-            });
-          }));
-    ParallelFor(static_cast<size_t>(threads), parallel, [&](size_t) { renderers.ReleaseLocal(); });
-  }
+  Print(("render (colour + mask)" + at_once).c_str(),
+        side_by_side([&](FrameRenderer& r, int i) { r.Render(pose_at(i * dt), false); }));
+  Print(("render + sensor + PNG" + at_once).c_str(), side_by_side(render_sensor_png));
+  ParallelFor(static_cast<size_t>(threads), parallel, [&](size_t) { renderers.ReleaseLocal(); });
   const std::filesystem::path video = std::filesystem::temp_directory_path() / "render_bench.mp4";
   {
     cv::VideoWriter writer(video.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), 30.0,
