@@ -1,4 +1,4 @@
-// `yardstick render` end to end with the OSMesa backend, on the small test scene.
+// `yardstick render` end to end with the OSMesa backend (and EGL against it), on the small test scene.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <map>
 #include <set>
 #include <sstream>
@@ -50,6 +51,18 @@ class RenderCliTest : public ::testing::Test {
 
 const std::string kScene = std::string(YARDSTICK_SOURCE_DIR) + "/scenes/test_small.yaml";
 
+// Each file of `files` is in run folder `a`, not empty, and byte for byte the same in `b`.
+void ExpectSameFiles(const fs::path& a, const fs::path& b, std::initializer_list<const char*> files) {
+  for (const char* file : files) {
+    std::ifstream in_a(a / file, std::ios::binary), in_b(b / file, std::ios::binary);
+    std::stringstream bytes_a, bytes_b;
+    bytes_a << in_a.rdbuf();
+    bytes_b << in_b.rdbuf();
+    EXPECT_FALSE(bytes_a.str().empty()) << file;
+    EXPECT_EQ(bytes_a.str(), bytes_b.str()) << file;
+  }
+}
+
 TEST_F(RenderCliTest, RendersTheSmallSceneTwiceIdentically) {
   std::string output;
   ASSERT_EQ(
@@ -61,15 +74,9 @@ TEST_F(RenderCliTest, RendersTheSmallSceneTwiceIdentically) {
       0)
       << output;
   EXPECT_EQ(RunFolder(dir_ / "a").ReadTruthTrajectory().size(), 12u);
-  for (const char* file : {"frames/000005.png", "masks/000005.png", "depth/000005.exr", "frames.jsonl", "markers.json",
-                           "scene.yaml", "video.mp4"}) {
-    std::ifstream a(dir_ / "a" / file, std::ios::binary), b(dir_ / "b" / file, std::ios::binary);
-    std::stringstream sa, sb;
-    sa << a.rdbuf();
-    sb << b.rdbuf();
-    EXPECT_FALSE(sa.str().empty()) << file;
-    EXPECT_EQ(sa.str(), sb.str()) << file;
-  }
+  ExpectSameFiles(dir_ / "a", dir_ / "b",
+                  {"frames/000005.png", "masks/000005.png", "depth/000005.exr", "frames.jsonl", "markers.json",
+                   "scene.yaml", "video.mp4"});
   const Json manifest = ReadJsonFile(dir_ / "a" / "manifest.json");
   EXPECT_EQ(manifest["status"], "ok");
 }
@@ -92,15 +99,9 @@ TEST_F(RenderCliTest, EglBackendWritesWhatOsmesaWrites) {
       << output;
   ::unsetenv("__EGL_VENDOR_LIBRARY_FILENAMES");
   ::unsetenv("LIBGL_ALWAYS_SOFTWARE");
-  for (const char* file : {"frames/000000.png", "frames/000011.png", "masks/000011.png", "frames.jsonl", "markers.json",
-                           "groundtruth.txt", "camera.yaml", "video.mp4"}) {
-    std::ifstream a(dir_ / "osmesa" / file, std::ios::binary), b(dir_ / "egl" / file, std::ios::binary);
-    std::stringstream sa, sb;
-    sa << a.rdbuf();
-    sb << b.rdbuf();
-    EXPECT_FALSE(sa.str().empty()) << file;
-    EXPECT_EQ(sa.str(), sb.str()) << file;
-  }
+  ExpectSameFiles(dir_ / "osmesa", dir_ / "egl",
+                  {"frames/000000.png", "frames/000011.png", "masks/000011.png", "frames.jsonl", "markers.json",
+                   "groundtruth.txt", "camera.yaml", "video.mp4"});
   EXPECT_EQ(ReadJsonFile(dir_ / "egl" / "manifest.json")["parameters"]["backend"], "egl");
   EXPECT_EQ(RunCli("render --scene " + kScene + " --out " + (dir_ / "x").string() + " --backend vulkan"), 2);
 }
