@@ -18,15 +18,17 @@ namespace yardstick {
 namespace {
 
 struct SweepFlags {
-  std::string config, out, shard = "1/1", merge_dir;
+  std::string config, out, shard = "1/1", merge_dir, backend = "osmesa";
   SweepPlanOptions plan;
   bool plan_only = false, quiet = false;
 };
 
 int RunSweep(const SweepFlags& flags) {
   const SweepConfig config = LoadSweepConfig(flags.config);
-  const TrialFramesFactory frames = [](const Scene& scene) -> std::unique_ptr<FrameSource> {
-    return std::make_unique<RenderedFrameSource>(scene, [](const Scene& s) { return MakeOsmesaRenderer(s); });
+  const RenderBackend backend = flags.backend == "egl" ? RenderBackend::kEgl : RenderBackend::kOsmesa;
+  const TrialFramesFactory frames = [backend](const Scene& scene) -> std::unique_ptr<FrameSource> {
+    return std::make_unique<RenderedFrameSource>(scene,
+                                                 [backend](const Scene& s) { return MakeGlRenderer(s, backend); });
   };
   if (flags.plan_only) {
     std::fputs(SweepPlanText(config, PlanSweep(config, flags.plan, frames)).c_str(), stdout);
@@ -57,6 +59,9 @@ void RegisterSweepCommand(CLI::App& app, CommandAction& action) {
   cmd->add_option("--shard", flags->shard, "Run slice K of N (trials with index % N == K-1), e.g. for a Slurm array")
       ->default_str("1/1");
   cmd->add_option("--jobs", flags->plan.jobs, "Worker threads for detection, 0 = all cores")->default_val(0);
+  cmd->add_option("--backend", flags->backend, "GL backend of the trials' renders, as render's (osmesa or egl)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"osmesa", "egl"}));
   cmd->add_flag("--plan", flags->plan_only,
                 "Print trials, frames and each shard's estimated wall time; writes nothing");
   cmd->add_option("--shards", flags->plan.shards, "With --plan: the shards N to estimate")->default_val(1);

@@ -4,13 +4,15 @@
 # that runs `yardstick sweep merge OUT` once every task has ended well (afterok). Tested on a
 # single-node cluster by tests/slurm/slurm_sweep_test.sh.
 #
-#   scripts/slurm-sweep.sh CONFIG OUT [--shards N] [--cpus-per-task C] [--no-merge] [--no-plan] [-- SBATCH_ARGS...]
+#   scripts/slurm-sweep.sh CONFIG OUT [--shards N] [--cpus-per-task C] [--backend osmesa|egl] [--no-merge] [--no-plan] [-- SBATCH_ARGS...]
 #
 # CONFIG and OUT must be reachable from every node (a shared file system). OUT/slurm/ holds the
 # job scripts and each task's log. A task that fails or is killed (time limit, node lost) keeps
 # the trials it finished: resubmitting (or rerunning that one shard) resumes it. Prints
 # "array job ID" and "merge job ID" and, last, `ARRAY_JOB=ID MERGE_JOB=ID` for scripts.
-# YARDSTICK names the binary (default: build/yardstick of this checkout).
+# YARDSTICK names the binary (default: build/yardstick of this checkout). --backend egl renders
+# the trials on each node's GPU where its driver offers an EGL device (ask sbatch for one:
+# `-- --gres=gpu:1`), else on llvmpipe.
 set -euo pipefail
 
 usage() {
@@ -21,11 +23,12 @@ usage() {
 [ $# -ge 2 ] || usage
 config=$1 out=$2
 shift 2
-shards=4 cpus=2 merge=1 plan=1
+shards=4 cpus=2 merge=1 plan=1 backend=osmesa
 while [ $# -gt 0 ]; do
   case "$1" in
     --shards) shards=${2:?--shards needs a number}; shift 2 ;;
     --cpus-per-task) cpus=${2:?--cpus-per-task needs a number}; shift 2 ;;
+    --backend) backend=${2:?--backend needs osmesa or egl}; shift 2 ;;
     --no-merge) merge=0; shift ;;
     --no-plan) plan=0; shift ;;
     --) shift; break ;;
@@ -34,6 +37,7 @@ while [ $# -gt 0 ]; do
 done
 case "$shards" in '' | *[!0-9]* | 0) echo "slurm-sweep: --shards '$shards' must be a positive integer" >&2; exit 2 ;; esac
 case "$cpus" in '' | *[!0-9]* | 0) echo "slurm-sweep: --cpus-per-task '$cpus' must be a positive integer" >&2; exit 2 ;; esac
+case "$backend" in osmesa | egl) ;; *) echo "slurm-sweep: --backend '$backend' must be osmesa or egl" >&2; exit 2 ;; esac
 
 here=$(cd "$(dirname "$0")/.." && pwd)
 yardstick=${YARDSTICK:-$here/build/yardstick}
@@ -47,7 +51,7 @@ config=$(cd "$(dirname "$config")" && pwd)/$(basename "$config")
 # calibration here): it also refuses a bad sweep file before anything is queued, rather than
 # inside every task. --no-plan skips it.
 if [ "$plan" = 1 ]; then
-  "$yardstick" sweep --plan --config "$config" --shards "$shards" --jobs "$cpus" || exit 2
+  "$yardstick" sweep --plan --config "$config" --shards "$shards" --jobs "$cpus" --backend "$backend" || exit 2
 fi
 # shards/ first: a sweep writes only into a new, empty or sweep folder (one with shards/).
 mkdir -p "$out/shards" "$out/slurm"
@@ -58,7 +62,7 @@ q() { printf '%q' "$1"; }
 cat >"$out/slurm/shard.sbatch" <<EOF
 #!/bin/bash
 # Array task i of 0..$((shards - 1)): shard i+1 of $shards of $(q "$config").
-exec $(q "$yardstick") sweep --config $(q "$config") --out $(q "$out") --quiet --jobs \${SLURM_CPUS_PER_TASK:-$cpus} \\
+exec $(q "$yardstick") sweep --config $(q "$config") --out $(q "$out") --quiet --jobs \${SLURM_CPUS_PER_TASK:-$cpus} --backend $backend \\
     --shard \$((SLURM_ARRAY_TASK_ID + 1))/$shards
 EOF
 cat >"$out/slurm/merge.sbatch" <<EOF

@@ -66,6 +66,22 @@ TEST_F(SweepCliTest, TwoShardsThroughGnuParallelMergeToTheOneProcessRun) {
   }
 }
 
+// Trials rendered through EGL (held to Mesa's llvmpipe, as on this machine) give OSMesa's rows.
+TEST_F(SweepCliTest, EglBackendGivesTheSameRows) {
+  const fs::path osmesa = root_ / "osmesa", egl = root_ / "egl";
+  ASSERT_EQ(RunYardstick("sweep --quiet --config " + config_.string() + " --out " + osmesa.string()), 0);
+  ::setenv("__EGL_VENDOR_LIBRARY_FILENAMES", "/usr/share/glvnd/egl_vendor.d/50_mesa.json", 1);
+  ::setenv("LIBGL_ALWAYS_SOFTWARE", "1", 1);
+  const int status =
+      RunYardstick("sweep --quiet --backend egl --config " + config_.string() + " --out " + egl.string());
+  ::unsetenv("__EGL_VENDOR_LIBRARY_FILENAMES");
+  ::unsetenv("LIBGL_ALWAYS_SOFTWARE");
+  ASSERT_EQ(status, 0);
+  const std::string rows = ReadText(osmesa / "shards" / "shard-1-of-1.jsonl");
+  EXPECT_FALSE(rows.empty());
+  EXPECT_EQ(rows, ReadText(egl / "shards" / "shard-1-of-1.jsonl"));
+}
+
 // The paper's method and the best one with the same keypoints and solver: separate rows and
 // summary cells keyed by `method`, the best one's with its covariance coverage.
 TEST_F(SweepCliTest, TwoMethodsWithTheSameKeypointsAndSolverMerge) {
