@@ -100,16 +100,13 @@ class EglContext final : public GlContext {
   }
 
   ~EglContext() override {
-    if (eglGetCurrentContext() == context_) {
-      eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-    }
-    if (CurrentGlIfAny() == &functions_) SetCurrentGl(nullptr);
+    Release();
+    // A context still current on another thread would only be marked for deletion, and freed
+    // when that thread exits, after its renderer has gone: oneTBB's workers then aborted at
+    // process exit with a corrupted heap (glvnd 1.6 + Mesa 22.3; render_cli_test's EGL run).
+    // GlRenderer releases its context after every call, so none is current elsewhere here.
     eglDestroyContext(display_, context_);
-    // The thread's EGL state goes now, not at thread exit: without this, oneTBB's workers that
-    // had held a context aborted at process exit with a corrupted heap (glvnd 1.6 + Mesa 22.3;
-    // render_cli_test's EGL run). A context still current here is made current again by its
-    // own next call, as every renderer entry point does.
-    eglReleaseThread();
+    eglReleaseThread();  // this thread's EGL state now, not at its exit
   }
 
   EglContext(const EglContext&) = delete;
@@ -118,6 +115,11 @@ class EglContext final : public GlContext {
   void MakeCurrent() override {
     if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) Fail("cannot make the context current");
     SetCurrentGl(&functions_);
+  }
+
+  void Release() override {
+    if (eglGetCurrentContext() == context_) eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    if (CurrentGlIfAny() == &functions_) SetCurrentGl(nullptr);
   }
 
   const char* backend() const override { return "EGL"; }

@@ -12,6 +12,9 @@ class GlContext {
  public:
   virtual ~GlContext() = default;
   virtual void MakeCurrent() = 0;
+  // Undoes MakeCurrent on the calling thread, so that the context may next be used, or
+  // destroyed, on any thread.
+  virtual void Release() = 0;
   // "OSMesa" or "EGL", for messages.
   virtual const char* backend() const = 0;
 };

@@ -156,6 +156,20 @@ BoundingSphere SphereAround(const std::vector<Eigen::Vector3d>& points) {
   return sphere;
 }
 
+// Makes a context current for one call and releases it afterwards, so a renderer can be used
+// and destroyed on any thread (the render pipeline destroys those its release pass misses on
+// the main thread; an EGL context left current on a worker corrupted the heap at its exit).
+class CurrentForCall {
+ public:
+  explicit CurrentForCall(GlContext& context) : context_(context) { context_.MakeCurrent(); }
+  ~CurrentForCall() { context_.Release(); }
+  CurrentForCall(const CurrentForCall&) = delete;
+  CurrentForCall& operator=(const CurrentForCall&) = delete;
+
+ private:
+  GlContext& context_;
+};
+
 class GlRenderer final : public FrameRenderer {
  public:
   GlRenderer(const Scene& scene, std::unique_ptr<GlContext> context);
@@ -209,7 +223,7 @@ class GlRenderer final : public FrameRenderer {
 GlRenderer::GlRenderer(const Scene& scene, std::unique_ptr<GlContext> context)
     : camera_(IdealCanvas(scene.camera)), lighting_(scene.lighting), context_(std::move(context)) {
   scene.camera.Check();
-  context_->MakeCurrent();
+  const CurrentForCall current(*context_);
   if (HasExtension("GL_ARB_texture_filter_anisotropic") || HasExtension("GL_EXT_texture_filter_anisotropic")) {
     glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY, &anisotropy_);
   }
@@ -447,7 +461,7 @@ RenderedView GlRenderer::RenderRows(const Pose& T_world_camera, bool with_depth,
 // Window row j is image row j (gl_projection.h), so a row range is a scissor box; clears and
 // fragments outside it are skipped, those inside come out as in the full image.
 RenderedView GlRenderer::Draw(const Pose& T_world_camera, bool with_depth, int first_row, int last_row) {
-  context_->MakeCurrent();
+  const CurrentForCall current(*context_);
   const int w = camera_.width, h = last_row - first_row;
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
   glViewport(0, 0, w, camera_.height);

@@ -71,6 +71,13 @@ class OsmesaContext final : public GlContext {
     SetCurrentGl(&functions_);
   }
 
+  // OSMesa keeps no per-thread state to free at a thread's exit, and a context current on one
+  // thread may be destroyed on another (the render pipeline has always done so): the context
+  // stays current, only this thread's table goes.
+  void Release() override {
+    if (CurrentGlIfAny() == &functions_) SetCurrentGl(nullptr);
+  }
+
   const char* backend() const override { return "OSMesa"; }
 
  private:

@@ -3,6 +3,7 @@
 // Also: contexts on worker threads that exit, and both backends on one thread.
 
 #include <cstring>
+#include <future>
 #include <memory>
 #include <string>
 #include <thread>
@@ -96,6 +97,31 @@ TEST(EglBackendTest, ContextsOnThreadsThatExit) {
     for (std::thread& thread : threads) thread.join();
     for (const cv::Mat& image : images) EXPECT_TRUE(SameBytes(image, reference.image)) << "round " << round;
   }
+}
+
+// The render pipeline destroys on the main thread the backends its release pass misses, while
+// their worker threads live on: a renderer must draw and go on any thread after drawing on
+// another (an EGL context left current on the worker refused the main thread, EGL_BAD_ACCESS,
+// and was freed at the worker's exit: a corrupted heap).
+TEST(EglBackendTest, DrawsOnOneThreadThenAnotherAndGoesOnAThird) {
+  const Scene scene = LoadSceneFile(kPaperYard, 3);
+  const Pose pose = Trajectory(scene.trajectory).PoseAt(1.0);
+  std::unique_ptr<FrameRenderer> renderer;
+  cv::Mat on_worker;
+  std::promise<void> drawn, destroyed;
+  std::thread worker([&] {
+    renderer = MakeGlRenderer(scene, RenderBackend::kEgl);
+    on_worker = renderer->Render(pose, false).image;
+    drawn.set_value();
+    destroyed.get_future().wait();  // alive until the renderer is gone, as oneTBB's workers
+  });
+  drawn.get_future().wait();
+  cv::Mat on_main;
+  EXPECT_NO_THROW(on_main = renderer->Render(pose, false).image);
+  EXPECT_TRUE(SameBytes(on_main, on_worker));
+  std::thread([&] { renderer.reset(); }).join();
+  destroyed.set_value();
+  worker.join();
 }
 
 TEST(EglBackendTest, NoGlCallWithoutAContext) {
