@@ -82,8 +82,6 @@ TEST(EglBackendTest, DrawsWhatOsmesaDraws) {
 
 TEST(EglBackendTest, ContextsOnThreadsThatExit) {
   // Contexts made, used and destroyed on threads of their own draw what the main thread's does.
-  // (oneTBB's workers that had held one aborted at process exit before EglContext released its
-  // thread state: render_cli_test's EGL run covers that.)
   const Scene scene = LoadSceneFile(kPaperYard, 3);
   const Pose pose = Trajectory(scene.trajectory).PoseAt(1.0);
   const RenderedView reference = MakeGlRenderer(scene, RenderBackend::kEgl)->Render(pose, false);
