@@ -106,7 +106,7 @@ class EglContext final : public GlContext {
     // process exit with a corrupted heap (glvnd 1.6 + Mesa 22.3; render_cli_test's EGL run).
     // GlRenderer releases its context after every call, so none is current elsewhere here.
     eglDestroyContext(display_, context_);
-    eglReleaseThread();  // this thread's EGL state now, not at its exit
+    eglReleaseThread();
   }
 
   EglContext(const EglContext&) = delete;
@@ -117,9 +117,13 @@ class EglContext final : public GlContext {
     SetCurrentGl(&functions_);
   }
 
+  // Also frees the thread's EGL state (eglReleaseThread): a worker thread that still held some
+  // when the process exited raced Mesa's own clean-up at exit, a double free (glvnd 1.6 +
+  // Mesa 22.3). The next call on the thread starts it afresh, at no measurable cost.
   void Release() override {
     if (eglGetCurrentContext() == context_) eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (CurrentGlIfAny() == &functions_) SetCurrentGl(nullptr);
+    eglReleaseThread();
   }
 
   const char* backend() const override { return "EGL"; }
