@@ -19,6 +19,20 @@ class GlContext {
   virtual const char* backend() const = 0;
 };
 
+// Makes a context current for one call and releases it afterwards, so a renderer can be used
+// and destroyed on any thread (the render pipeline destroys those its release pass misses on
+// the main thread; an EGL context left current on a worker corrupted the heap at its exit).
+class CurrentForCall {
+ public:
+  explicit CurrentForCall(GlContext& context) : context_(context) { context_.MakeCurrent(); }
+  ~CurrentForCall() { context_.Release(); }
+  CurrentForCall(const CurrentForCall&) = delete;
+  CurrentForCall& operator=(const CurrentForCall&) = delete;
+
+ private:
+  GlContext& context_;
+};
+
 // OSMesa: Mesa's llvmpipe rasteriser on the CPU. Throws std::runtime_error when OSMesa cannot
 // make a 4.5 core context.
 std::unique_ptr<GlContext> MakeOsmesaContext();

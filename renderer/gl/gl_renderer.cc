@@ -156,20 +156,6 @@ BoundingSphere SphereAround(const std::vector<Eigen::Vector3d>& points) {
   return sphere;
 }
 
-// Makes a context current for one call and releases it afterwards, so a renderer can be used
-// and destroyed on any thread (the render pipeline destroys those its release pass misses on
-// the main thread; an EGL context left current on a worker corrupted the heap at its exit).
-class CurrentForCall {
- public:
-  explicit CurrentForCall(GlContext& context) : context_(context) { context_.MakeCurrent(); }
-  ~CurrentForCall() { context_.Release(); }
-  CurrentForCall(const CurrentForCall&) = delete;
-  CurrentForCall& operator=(const CurrentForCall&) = delete;
-
- private:
-  GlContext& context_;
-};
-
 class GlRenderer final : public FrameRenderer {
  public:
   GlRenderer(const Scene& scene, std::unique_ptr<GlContext> context);
