@@ -4,6 +4,7 @@
 add_library(yardstick_detector
   classical_segmenter.cc
   code_reader.cc
+  coarse_regions.cc
   dihedral_views.cc
   finder_patterns.cc
   frame_sources.cc

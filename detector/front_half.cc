@@ -1,5 +1,6 @@
 #include "detector/front_half.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include <opencv2/imgproc.hpp>
@@ -19,19 +20,21 @@ void FrontHalfOptions::Check() const {
 
 namespace {
 
-// One pass of segment -> quads -> read over `frame`'s pixels.
-FrameDetections DetectInPixels(const Frame& frame, const Segmenter& segmenter) {
+// One pass of segment -> quads -> read over `frame`'s pixels; `previous_mask` (may be null)
+// is the segmenter's mask of the frame before, for temporal reuse; the mask is kept in `mask`.
+FrameDetections DetectInPixels(const Frame& frame, const Segmenter& segmenter, const cv::Mat* previous_mask,
+                               cv::Mat* mask) {
   FrameDetections detections;
   detections.frame_index = frame.index;
   detections.timestamp_s = frame.timestamp_s;
-  const cv::Mat mask = segmenter.Segment(frame);
+  *mask = previous_mask ? segmenter.SegmentAfter(frame, *previous_mask) : segmenter.Segment(frame);
   cv::Mat gray;
   if (frame.image.channels() == 3) {
     cv::cvtColor(frame.image, gray, cv::COLOR_BGR2GRAY);
   } else {
     gray = frame.image;
   }
-  const QuadFitResult quads = FitQuads(mask);
+  const QuadFitResult quads = FitQuads(*mask);
   detections.candidates = static_cast<int>(quads.quads.size()) + quads.rejected_not_quad;
   for (const ImageQuad& quad : quads.quads) {
     if (std::optional<CodeDetection> code = ReadCode(gray, quad)) detections.codes.push_back(std::move(*code));
@@ -39,10 +42,8 @@ FrameDetections DetectInPixels(const Frame& frame, const Segmenter& segmenter) {
   return detections;
 }
 
-}  // namespace
-
-FrameDetections DetectCodes(const Frame& frame, const Segmenter& segmenter) {
-  FrameDetections detections = DetectInPixels(frame, segmenter);
+FrameDetections Detect(const Frame& frame, const Segmenter& segmenter, const cv::Mat* previous_mask, cv::Mat* mask) {
+  FrameDetections detections = DetectInPixels(frame, segmenter, previous_mask, mask);
   if (!detections.codes.empty() || frame.image.empty()) return detections;
   // Light-on-dark codes (printed inverted, or a screen) are often missed by segmenters trained
   // or tuned on printed codes, and ZXing-cpp 1.4 has no inverted mode: a frame where nothing
@@ -50,16 +51,44 @@ FrameDetections DetectCodes(const Frame& frame, const Segmenter& segmenter) {
   Frame negative = frame;
   negative.image = cv::Mat();  // its own pixels: the copy shares the frame's
   cv::bitwise_not(frame.image, negative.image);
-  FrameDetections inverted = DetectInPixels(negative, segmenter);
-  return inverted.codes.empty() ? detections : inverted;
+  cv::Mat negative_mask;
+  FrameDetections inverted = DetectInPixels(negative, segmenter, previous_mask, &negative_mask);
+  if (inverted.codes.empty()) return detections;
+  *mask = negative_mask;
+  return inverted;
+}
+
+}  // namespace
+
+FrameDetections DetectCodes(const Frame& frame, const Segmenter& segmenter) {
+  cv::Mat mask;
+  return Detect(frame, segmenter, nullptr, &mask);
+}
+
+std::vector<FrameDetections> DetectInSequence(const std::vector<Frame>& frames, const Segmenter& segmenter, int jobs,
+                                              Progress* progress) {
+  const size_t interval = static_cast<size_t>(std::max(1, segmenter.keyframe_interval()));
+  const size_t groups = (frames.size() + interval - 1) / interval;
+  std::vector<FrameDetections> results(frames.size());
+  ParallelFor(groups, ParallelOptions{.num_threads = jobs, .min_items_per_thread = 1}, [&](size_t g) {
+    cv::Mat previous_mask;
+    const size_t end = std::min(frames.size(), (g + 1) * interval);
+    for (size_t i = g * interval; i < end; ++i) {
+      cv::Mat mask;
+      results[i] = Detect(frames[i], segmenter, i == g * interval ? nullptr : &previous_mask, &mask);
+      previous_mask = mask;
+      if (progress) progress->Advance();
+    }
+  });
+  return results;
 }
 
 std::vector<FrameDetections> RunFrontHalf(FrameSource& source, const Segmenter& segmenter,
                                           const FrontHalfOptions& options) {
   options.Check();
   std::vector<FrameDetections> all;
-  const ParallelOptions parallel{.num_threads = options.jobs, .min_items_per_thread = 1};
-  const int batch_size = 2 * ThreadCount(options.jobs);
+  // Whole keyframe intervals per batch, so every batch starts on a keyframe.
+  const int batch_size = 2 * ThreadCount(options.jobs) * std::max(1, segmenter.keyframe_interval());
   Progress progress("detect", source.frame_count().value_or(0), options.quiet);
   bool more = true;
   while (more) {
@@ -72,12 +101,7 @@ std::vector<FrameDetections> RunFrontHalf(FrameSource& source, const Segmenter& 
       }
       batch.push_back(std::move(frame));
     }
-    std::vector<FrameDetections> results(batch.size());
-    ParallelFor(batch.size(), parallel, [&](size_t i) {
-      results[i] = DetectCodes(batch[i], segmenter);
-      progress.Advance();
-    });
-    for (auto& r : results) all.push_back(std::move(r));
+    for (auto& r : DetectInSequence(batch, segmenter, options.jobs, &progress)) all.push_back(std::move(r));
   }
   progress.Finish();
   return all;

@@ -10,14 +10,22 @@ namespace yardstick {
 // frame where nothing decodes is searched again in its negative (light-on-dark codes).
 FrameDetections DetectCodes(const Frame& frame, const Segmenter& segmenter);
 
+class Progress;
+
+// Consecutive frames of one sequence, frames[0] a keyframe: keyframe intervals
+// (Segmenter::keyframe_interval) in parallel on `jobs` threads (0 = all cores), the frames of
+// one interval in order, each after the one before. The result does not depend on `jobs`.
+std::vector<FrameDetections> DetectInSequence(const std::vector<Frame>& frames, const Segmenter& segmenter, int jobs,
+                                              Progress* progress = nullptr);
+
 struct FrontHalfOptions {
   int jobs = 0;  // 0 = all cores; results do not depend on it
   bool quiet = false;
   void Check() const;
 };
 
-// Every frame of the source, in order. Frames are read on one thread and processed in
-// parallel batches.
+// Every frame of the source, in order (DetectInSequence). Frames are read on one thread and
+// processed in parallel batches of whole keyframe intervals.
 std::vector<FrameDetections> RunFrontHalf(FrameSource& source, const Segmenter& segmenter,
                                           const FrontHalfOptions& options);
 

@@ -15,6 +15,7 @@
 #include "core/error.h"
 #include "core/input_file.h"
 #include "core/json_io.h"
+#include "detector/coarse_regions.h"
 #include "detector/dihedral_views.h"
 
 namespace fs = std::filesystem;
@@ -36,6 +37,16 @@ void OnnxSegmenterOptions::Check() const {
     throw InputError(name + ": test_time_views " + std::to_string(test_time_views) + ": expected 1 to " +
                      std::to_string(kDihedralViews));
   }
+  if (coarse_side < 0) throw InputError(name + ": coarse_side " + std::to_string(coarse_side) + ": must be >= 0");
+  if (!(coarse_threshold > 0 && coarse_threshold < 1))
+    throw InputError(name + ": coarse_threshold " + std::to_string(coarse_threshold) + ": expected (0, 1)");
+  if (crop_margin_px < 0)
+    throw InputError(name + ": crop_margin_px " + std::to_string(crop_margin_px) + ": must be >= 0");
+  if (keyframe_interval < 1) {
+    throw InputError(name + ": keyframe_interval " + std::to_string(keyframe_interval) + ": must be >= 1");
+  }
+  if (!(fine_scale > 0 && fine_scale <= 1))
+    throw InputError(name + ": fine_scale " + std::to_string(fine_scale) + ": expected (0, 1]");
 }
 
 namespace {
@@ -121,6 +132,35 @@ class OnnxSegmenter final : public Segmenter {
     return mask;
   }
 
+  cv::Mat SegmentAfter(const Frame& frame, const cv::Mat& previous_mask) const override {
+    if (options_.keyframe_interval == 1) return Segment(frame);
+    if (frame.image.empty() || frame.image.type() != CV_8UC3)
+      throw InputError(options_.name + ": expected an 8-bit BGR frame");
+    if (previous_mask.size() != frame.image.size() || previous_mask.type() != CV_8UC1) return Segment(frame);
+    // The previous mask's components, found at a quarter of its size (exact: zero-padded to a
+    // multiple of 4, area-averaged, any pixel > 0 kept), so a box errs outward by under 4 px.
+    constexpr int kReduce = 4;
+    cv::Mat padded, reduced;
+    cv::copyMakeBorder(previous_mask, padded, 0, (kReduce - previous_mask.rows % kReduce) % kReduce, 0,
+                       (kReduce - previous_mask.cols % kReduce) % kReduce, cv::BORDER_CONSTANT, cv::Scalar(0));
+    cv::resize(padded, reduced, padded.size() / kReduce, 0, 0, cv::INTER_AREA);
+    const std::vector<cv::Rect> windows =
+        CoarseRegions(reduced, 1.0 / kReduce, frame.image.size(),
+                      CoarseRegionOptions{.threshold = 0, .margin_px = options_.crop_margin_px, .min_blob_px = 1});
+    std::unique_ptr<cv::dnn::Net> net = Borrow();
+    cv::Mat mask;
+    try {
+      mask = SegmentRegions(*net, Convert(frame.image), windows);
+    } catch (...) {
+      Return(std::move(net));
+      throw;
+    }
+    Return(std::move(net));
+    return mask;
+  }
+
+  int keyframe_interval() const override { return options_.keyframe_interval; }
+
   std::string name() const override { return options_.name; }
 
  private:
@@ -155,9 +195,22 @@ class OnnxSegmenter final : public Segmenter {
     pool_.push_back(std::move(net));
   }
 
+  cv::Mat Convert(const cv::Mat& bgr) const {
+    cv::Mat converted;
+    if (options_.channels == 1) {
+      cv::cvtColor(bgr, converted, cv::COLOR_BGR2GRAY);
+    } else if (options_.rgb) {
+      cv::cvtColor(bgr, converted, cv::COLOR_BGR2RGB);
+    } else {
+      converted = bgr;
+    }
+    return converted;
+  }
+
   cv::Mat Run(cv::dnn::Net& net, const cv::Mat& bgr) const {
     if (bgr.empty() || bgr.type() != CV_8UC3) throw InputError(options_.name + ": expected an 8-bit BGR frame");
     const int long_side = std::max(bgr.cols, bgr.rows);
+    if (options_.coarse_side > 0 && long_side > options_.coarse_side) return CoarseToFine(net, bgr);
     cv::Mat input = bgr;
     const bool reduced = options_.max_side > 0 && long_side > options_.max_side;
     if (reduced) {
@@ -165,14 +218,7 @@ class OnnxSegmenter final : public Segmenter {
       const cv::Size size(std::max(1, int(std::lround(bgr.cols * s))), std::max(1, int(std::lround(bgr.rows * s))));
       cv::resize(bgr, input, size, 0, 0, cv::INTER_AREA);
     }
-    cv::Mat converted;
-    if (options_.channels == 1) {
-      cv::cvtColor(input, converted, cv::COLOR_BGR2GRAY);
-    } else if (options_.rgb) {
-      cv::cvtColor(input, converted, cv::COLOR_BGR2RGB);
-    } else {
-      converted = input;
-    }
+    const cv::Mat converted = Convert(input);
     const cv::Mat probability = AverageOverDihedralViews(converted, options_.test_time_views,
                                                          [&](const cv::Mat& view) { return Probability(net, view); });
     cv::Mat full;
@@ -181,9 +227,49 @@ class OnnxSegmenter final : public Segmenter {
     } else {
       full = probability;
     }
+    return Threshold(full);
+  }
+
+  cv::Mat Threshold(const cv::Mat& probability) const {
     cv::Mat mask;
-    cv::compare(full, options_.threshold, mask, cv::CMP_GT);
+    cv::compare(probability, options_.threshold, mask, cv::CMP_GT);
     if (options_.min_component_px > 0) DropSmallComponents(mask);
+    return mask;
+  }
+
+  // The mask from the net's crops where the coarse pass found candidates; 0 elsewhere.
+  cv::Mat CoarseToFine(cv::dnn::Net& net, const cv::Mat& bgr) const {
+    const cv::Mat converted = Convert(bgr);
+    const double coarse_scale = double(options_.coarse_side) / std::max(bgr.cols, bgr.rows);
+    const cv::Size coarse_size(std::max(1, int(std::lround(bgr.cols * coarse_scale))),
+                               std::max(1, int(std::lround(bgr.rows * coarse_scale))));
+    cv::Mat coarse;
+    cv::resize(converted, coarse, coarse_size, 0, 0, cv::INTER_AREA);
+    const cv::Mat coarse_probability = Probability(net, coarse).clone();
+    const CoarseRegionOptions region_options{.threshold = options_.coarse_threshold,
+                                             .margin_px = options_.crop_margin_px};
+    return SegmentRegions(net, converted, CoarseRegions(coarse_probability, coarse_scale, bgr.size(), region_options));
+  }
+
+  // The mask of the whole (converted) frame from the net's crops around `regions` (disjoint,
+  // not touching, so no component spans two) at fine_scale with the test-time views; 0 elsewhere.
+  cv::Mat SegmentRegions(cv::dnn::Net& net, const cv::Mat& converted, const std::vector<cv::Rect>& regions) const {
+    cv::Mat mask(converted.size(), CV_8UC1, cv::Scalar(0));
+    for (const cv::Rect& region : regions) {
+      const cv::Rect crop = CropWithContext(region, converted.size(), options_.multiple, options_.fine_scale);
+      cv::Mat input = converted(crop);
+      if (options_.fine_scale < 1) {
+        const cv::Size size(std::max(1, int(std::lround(crop.width * options_.fine_scale))),
+                            std::max(1, int(std::lround(crop.height * options_.fine_scale))));
+        cv::resize(converted(crop), input, size, 0, 0, cv::INTER_AREA);
+      }
+      cv::Mat probability = AverageOverDihedralViews(input, options_.test_time_views,
+                                                     [&](const cv::Mat& view) { return Probability(net, view); });
+      if (probability.size() != crop.size()) cv::resize(probability, probability, crop.size(), 0, 0, cv::INTER_LINEAR);
+      cv::Mat region_mask = mask(region);
+      cv::compare(probability(region - crop.tl()), options_.threshold, region_mask, cv::CMP_GT);
+      if (options_.min_component_px > 0) DropSmallComponents(region_mask);
+    }
     return mask;
   }
 
@@ -271,6 +357,12 @@ OnnxSegmenterOptions ReadModelSidecar(const fs::path& json_path) {
   options.max_side = Integer(sidecar, "max_side", json_path);
   if (sidecar.contains("min_component_px")) options.min_component_px = Integer(sidecar, "min_component_px", json_path);
   if (sidecar.contains("test_time_views")) options.test_time_views = Integer(sidecar, "test_time_views", json_path);
+  if (sidecar.contains("coarse_side")) options.coarse_side = Integer(sidecar, "coarse_side", json_path);
+  if (sidecar.contains("coarse_threshold")) options.coarse_threshold = Number(sidecar, "coarse_threshold", json_path);
+  if (sidecar.contains("crop_margin_px")) options.crop_margin_px = Integer(sidecar, "crop_margin_px", json_path);
+  if (sidecar.contains("fine_scale")) options.fine_scale = Number(sidecar, "fine_scale", json_path);
+  if (sidecar.contains("keyframe_interval"))
+    options.keyframe_interval = Integer(sidecar, "keyframe_interval", json_path);
   if (sidecar.contains("onnx_sha256")) {
     options.onnx_sha256 = Text(sidecar, "onnx_sha256", json_path);
     if (!IsSha256Hex(options.onnx_sha256)) {

@@ -28,6 +28,18 @@ struct OnnxSegmenterOptions {
   // the symmetries of the square in the order of estimator/dihedral_views.h; 1 = the frame as
   // it is. Costs one forward pass per view.
   int test_time_views = 1;
+  // Coarse to fine (docs/design/segmentation.md#coarse-to-fine): when > 0 and the frame's long
+  // side exceeds it, one forward pass at this long side finds candidate regions
+  // (detector/coarse_regions.h), and only those are segmented, as crops, at `fine_scale` of
+  // full resolution with the test-time views; the rest of the mask is 0. 0 = the whole frame.
+  int coarse_side = 0;
+  double coarse_threshold = 0.3;  // on the coarse probability
+  int crop_margin_px = 32;        // full-resolution pixels around each candidate
+  double fine_scale = 1.0;        // the crops' resolution relative to the frame's, in (0, 1]
+  // Temporal reuse (Segmenter::keyframe_interval): between keyframes a frame is segmented only
+  // in crops around the previous frame's mask components (grown by crop_margin_px, which must
+  // then also cover the image motion between frames), at fine_scale. 1 = every frame whole.
+  int keyframe_interval = 1;
   // The sidecar's onnx_sha256 (64 lower-case hex digits): the ONNX file's SHA-256, checked when
   // it is loaded. Empty = unchecked (onnx:FILE has no sidecar).
   std::string onnx_sha256;

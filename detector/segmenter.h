@@ -18,6 +18,14 @@ class Segmenter {
   virtual ~Segmenter() = default;
   virtual cv::Mat Segment(const Frame& frame) const = 0;
   virtual std::string name() const = 0;
+
+  // Temporal reuse in video. Every keyframe_interval()-th frame of a sequence (counting from
+  // its first) is segmented whole with Segment; each frame between by SegmentAfter, given this
+  // segmenter's mask of the frame before it, so it may search only near what was found there.
+  // A sequence's frames thus depend on each other within a keyframe interval and never across
+  // one, which keeps results independent of how frames are spread over threads. 1 = no reuse.
+  virtual int keyframe_interval() const { return 1; }
+  virtual cv::Mat SegmentAfter(const Frame& frame, const cv::Mat& /*previous_mask*/) const { return Segment(frame); }
 };
 
 // `classical` (finder patterns, no model), `oracle` (the run folder's instance masks: needs

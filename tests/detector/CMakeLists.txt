@@ -1,5 +1,5 @@
 yardstick_add_test(detector_test
-  SOURCES dihedral_views_test.cc front_half_test.cc quad_fit_test.cc
+  SOURCES coarse_regions_test.cc dihedral_views_test.cc front_half_test.cc quad_fit_test.cc
   LIBS yardstick::detector yardstick::core opencv_core opencv_imgproc)
 
 yardstick_add_test(pattern_points_test

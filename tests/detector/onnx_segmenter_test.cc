@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -13,6 +14,7 @@
 
 #include "core/error.h"
 #include "core/json_io.h"
+#include "detector/front_half.h"
 #include "detector/onnx_segmenter.h"
 #include "detector/segmenter.h"
 #include "eval/segmentation_metrics.h"
@@ -97,6 +99,107 @@ TEST_F(OnnxSegmenterTest, LargeFramesAreSegmentedAtReducedSizeAndMatchFullSize) 
   const cv::Mat mask = reduced->Segment(large);
   ASSERT_EQ(mask.size(), large.image.size());
   EXPECT_GE(CompareMasks(mask, truth_large).iou, 0.85);
+}
+
+// A frame twice the generated images' size, so the coarse pass at their own size sees codes as
+// the net was trained to, and the fine pass sees them at full resolution.
+Frame DoubledImage(const fs::path& split, const char* name, cv::Mat* truth_out = nullptr) {
+  Frame frame;
+  const cv::Mat image = cv::imread((split / "images" / name).string(), cv::IMREAD_COLOR);
+  cv::resize(image, frame.image, image.size() * 2, 0, 0, cv::INTER_CUBIC);
+  if (truth_out) {
+    const cv::Mat truth = cv::imread((split / "masks" / name).string(), cv::IMREAD_GRAYSCALE);
+    cv::resize(truth, *truth_out, truth.size() * 2, 0, 0, cv::INTER_NEAREST);
+  }
+  return frame;
+}
+
+TEST_F(OnnxSegmenterTest, CoarseToFineFindsWhatTheWholeFrameDoes) {
+  OnnxSegmenterOptions options = ReadModelSidecar(kShippedModel);
+  options.test_time_views = 1;
+  cv::Mat truth;
+  const Frame frame = DoubledImage(test_split(), "000001.png", &truth);
+  const cv::Mat whole = MakeOnnxSegmenter(options)->Segment(frame);
+  options.coarse_side = frame.image.cols / 2;
+  const cv::Mat coarse_to_fine = MakeOnnxSegmenter(options)->Segment(frame);
+  ASSERT_EQ(coarse_to_fine.size(), frame.image.size());
+  ASSERT_GT(cv::countNonZero(whole), 0);
+  EXPECT_GE(CompareMasks(coarse_to_fine, whole).iou, 0.97);
+  EXPECT_GE(CompareMasks(coarse_to_fine, truth).iou, 0.85);
+  // Far from every code the net was not run at all: the mask is 0 there by construction.
+  cv::Mat near_codes;
+  cv::dilate(truth, near_codes, cv::Mat(), cv::Point(-1, -1), 4 * options.crop_margin_px);
+  EXPECT_EQ(cv::countNonZero(coarse_to_fine & ~near_codes), 0);
+}
+
+TEST_F(OnnxSegmenterTest, TrackedFramesSearchOnlyNearThePreviousMask) {
+  OnnxSegmenterOptions options = ReadModelSidecar(kShippedModel);
+  options.test_time_views = 1;
+  options.keyframe_interval = 4;
+  const auto segmenter = MakeOnnxSegmenter(options);
+  EXPECT_EQ(segmenter->keyframe_interval(), 4);
+  cv::Mat truth;
+  const Frame frame = DoubledImage(test_split(), "000002.png", &truth);
+  const cv::Mat whole = segmenter->Segment(frame);
+  ASSERT_GT(cv::countNonZero(whole), 0);
+  EXPECT_GE(CompareMasks(segmenter->SegmentAfter(frame, whole), whole).iou, 0.97);
+  EXPECT_EQ(cv::countNonZero(segmenter->SegmentAfter(frame, cv::Mat::zeros(whole.size(), CV_8UC1))), 0)
+      << "nothing before, nothing searched";
+  // Half the previous mask: only the codes it held are found again.
+  cv::Mat left = whole.clone();
+  left(cv::Rect(left.cols / 2, 0, left.cols - left.cols / 2, left.rows)).setTo(0);
+  const cv::Mat tracked = segmenter->SegmentAfter(frame, left);
+  EXPECT_LT(cv::countNonZero(tracked), cv::countNonZero(whole) + 1);
+  cv::Mat near_left;
+  cv::dilate(left, near_left, cv::Mat(), cv::Point(-1, -1), 2 * options.crop_margin_px);
+  EXPECT_EQ(cv::countNonZero(tracked & ~near_left), 0);
+  // Without temporal reuse SegmentAfter is Segment.
+  options.keyframe_interval = 1;
+  EXPECT_EQ(cv::countNonZero(MakeOnnxSegmenter(options)->SegmentAfter(frame, left) != whole), 0);
+}
+
+TEST_F(OnnxSegmenterTest, VideoDetectionsDoNotDependOnTheThreadCount) {
+  // A short synthetic video: one frame panning 3 px a frame, 10 frames, keyframes every 4th.
+  const Frame base = DoubledImage(test_split(), "000005.png");
+  std::vector<Frame> video(10);
+  for (int i = 0; i < 10; ++i) {
+    const cv::Mat shift = (cv::Mat_<double>(2, 3) << 1, 0, 3.0 * i, 0, 1, 2.0 * i);
+    cv::warpAffine(base.image, video[i].image, shift, base.image.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+    video[i].index = i;
+  }
+  OnnxSegmenterOptions options = ReadModelSidecar(kShippedModel);
+  options.test_time_views = 1;
+  const auto every_frame = MakeOnnxSegmenter(options);
+  options.keyframe_interval = 4;
+  const auto tracked = MakeOnnxSegmenter(options);
+  const std::vector<FrameDetections> reference = DetectInSequence(video, *every_frame, 2);
+  const std::vector<FrameDetections> one = DetectInSequence(video, *tracked, 1);
+  int decoded = 0;
+  for (int jobs : {2, 3, 5}) {
+    const std::vector<FrameDetections> many = DetectInSequence(video, *tracked, jobs);
+    ASSERT_EQ(many.size(), one.size());
+    for (size_t f = 0; f < one.size(); ++f) {
+      ASSERT_EQ(many[f].codes.size(), one[f].codes.size()) << "frame " << f << ", " << jobs << " jobs";
+      for (size_t c = 0; c < one[f].codes.size(); ++c) {
+        EXPECT_EQ(many[f].codes[c].payload, one[f].codes[c].payload);
+        EXPECT_EQ(many[f].codes[c].quad, one[f].codes[c].quad) << "frame " << f << ", " << jobs << " jobs";
+      }
+    }
+  }
+  // Tracking keeps what the per-frame segmentation reads, give or take a code on the edge of
+  // readability: a crop's mask differs from the whole frame's by a few pixels where the net
+  // is unsure.
+  int kept = 0;
+  for (size_t f = 0; f < one.size(); ++f) {
+    std::vector<std::string> found;
+    for (const auto& c : one[f].codes) found.push_back(c.payload);
+    for (const auto& c : reference[f].codes) {
+      ++decoded;
+      kept += std::find(found.begin(), found.end(), c.payload) != found.end();
+    }
+  }
+  EXPECT_GE(kept, 0.85 * decoded) << kept << " of " << decoded << " readings kept";
+  EXPECT_GE(decoded, 10) << "the pan should show a code in every frame";
 }
 
 TEST_F(OnnxSegmenterTest, SmallComponentsAreDropped) {
@@ -185,6 +288,18 @@ TEST_F(OnnxSegmenterTest, BadSpecsAreInputErrorsNamingTheFile) {
     j["test_time_views"] = views;
     write(j);
     ExpectInputErrorNaming([&] { MakeSegmenter("model:" + bad.string(), {}); }, "test_time_views");
+  }
+  for (const auto& [field, value] : std::vector<std::pair<std::string, Json>>{{"coarse_side", -1},
+                                                                              {"coarse_threshold", 1.0},
+                                                                              {"crop_margin_px", -4},
+                                                                              {"fine_scale", 0.0},
+                                                                              {"fine_scale", 1.5},
+                                                                              {"keyframe_interval", 0},
+                                                                              {"keyframe_interval", "often"}}) {
+    j = sidecar;
+    j[field] = value;
+    write(j);
+    ExpectInputErrorNaming([&] { MakeSegmenter("model:" + bad.string(), {}); }, field);
   }
   j = sidecar;
   j["onnx"] = (root_ / "gone.onnx").string();
