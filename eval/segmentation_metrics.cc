@@ -1,6 +1,7 @@
 #include "eval/segmentation_metrics.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <map>
 #include <stdexcept>
@@ -72,6 +73,7 @@ SegmentationSummary Summarise(const std::vector<ImageSegmentation>& images) {
     s.codes_in_view += image.codes_in_view;
     s.decoded_in_view += image.decoded_in_view;
     s.spurious += image.spurious;
+    s.segment_decode_s += image.segment_decode_s;
   }
   s.mean_iou = images.empty() ? 0.0 : iou_sum / static_cast<double>(images.size());
   s.pooled_iou = union_pixels == 0 ? 1.0 : static_cast<double>(intersection) / static_cast<double>(union_pixels);
@@ -128,6 +130,15 @@ std::string SegmentationMarkdown(const SegmentationSummary& s, const Segmentatio
     md += "- Decoding rate: annotated codes whose payload the front half (segment -> quads -> decode) returns.\n";
   }
   md += "- Decoded payloads matching no ground-truth code: " + Thousands(s.spurious) + ".\n";
+  if (info.threads > 0 && s.images > 0) {
+    const double per_image_s = s.segment_decode_s / s.images;
+    md += "- Speed (a timing: differs between runs): segment + decode " + Format("%.1f", 1000.0 * per_image_s) +
+          " ms per " + std::string(run ? "frame" : "image") + " on one thread (" +
+          Format("%.1f", per_image_s > 0 ? 1.0 / per_image_s : 0.0) +
+          " per second per thread); the whole evaluation, " + "reading included, " + Format("%.1f", info.wall_s) +
+          " s on " + std::to_string(info.threads) + " threads (" +
+          Format("%.1f", info.wall_s > 0 ? s.images / info.wall_s : 0.0) + " per second).\n";
+  }
   return md;
 }
 
@@ -166,6 +177,10 @@ Json SegmentationJson(const SegmentationSummary& s, const SegmentationReportInfo
             {"iou", kPaperIou},
             {"decoding_rate", kPaperDecodingRate},
             {"codes", kPaperCodes}}},
+          {"timing",
+           {{"segment_decode_ms_per_image", s.images > 0 ? 1000.0 * s.segment_decode_s / s.images : 0.0},
+            {"wall_s", info.wall_s},
+            {"threads", info.threads}}},
           {"per_image", per_image}};
 }
 
@@ -226,6 +241,7 @@ ImageSegmentation EvaluateItem(const Item& item, const Segmenter& segmenter) {
                      std::to_string(truth.rows) + " but its image is " + std::to_string(frame.image.cols) + "x" +
                      std::to_string(frame.image.rows));
   }
+  const auto start = std::chrono::steady_clock::now();
   cv::Mat predicted = segmenter.Segment(frame);
   if (predicted.size() != truth.size() || predicted.channels() != 1) {
     throw std::runtime_error("segmenter " + segmenter.name() + " returned a mask of the wrong size for " + item.name);
@@ -236,6 +252,7 @@ ImageSegmentation EvaluateItem(const Item& item, const Segmenter& segmenter) {
   result.overlap = CompareMasks(predicted, truth);
   const FixedMaskSegmenter fixed(predicted, segmenter.name());
   const FrameDetections detections = DetectCodes(frame, fixed);
+  result.segment_decode_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::vector<std::string> decoded;
   for (const CodeDetection& code : detections.codes) decoded.push_back(code.payload);
   result.candidates = detections.candidates;
@@ -349,6 +366,7 @@ std::vector<ImageSegmentation> EvaluateRunSegmentation(const fs::path& run_dir, 
 SegmentationEvaluation EvaluateSegmentation(bool run, const fs::path& source, const Segmenter& segmenter,
                                             const SegmentationEvalOptions& options) {
   SegmentationEvaluation evaluation;
+  const auto start = std::chrono::steady_clock::now();
   evaluation.images = run ? EvaluateRunSegmentation(source, segmenter, options)
                           : EvaluateDatasetSegmentation(source, segmenter, options);
   evaluation.info.source_kind = run ? "run" : "dataset";
@@ -356,6 +374,8 @@ SegmentationEvaluation EvaluateSegmentation(bool run, const fs::path& source, co
   evaluation.info.segmenter = segmenter.name();
   evaluation.info.stride = options.stride;
   evaluation.info.min_side_px = options.min_side_px;
+  evaluation.info.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  evaluation.info.threads = ThreadCount(options.jobs);
   return evaluation;
 }
 

@@ -50,6 +50,9 @@ struct ImageSegmentation {
   int decoded_in_view = 0;  // of those, decoded
   int spurious = 0;         // decoded payloads that match no ground-truth code of the image
   int candidates = 0;       // QR areas the front half fitted (decoded or not)
+  // Wall time of segmenting and decoding this image on its thread (reading excluded): a timing,
+  // the one field that differs between two runs on the same input.
+  double segment_decode_s = 0.0;
 };
 
 struct SegmentationSummary {
@@ -61,6 +64,7 @@ struct SegmentationSummary {
   int codes_in_view = 0, decoded_in_view = 0;
   double decoding_rate_in_view = 0.0;
   int spurious = 0;
+  double segment_decode_s = 0.0;  // sum over images
 };
 
 SegmentationSummary Summarise(const std::vector<ImageSegmentation>& images);
@@ -72,6 +76,9 @@ struct SegmentationReportInfo {
   std::string segmenter;
   int stride = 1;
   double min_side_px = 0.0;  // run folders: readable-size threshold for the decoding rate
+  // Timing (0 = not measured): the evaluation's wall time, reading included, on `threads`.
+  double wall_s = 0.0;
+  int threads = 0;
 };
 
 // Table 1 layout: Model | IoU | Decoding rate, with the paper's U-Net++/Xception row beside.

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
 
 #include <opencv2/imgcodecs.hpp>
@@ -256,6 +257,13 @@ TEST_F(GeneratedDatasetSegmentationTest, EndToEnd) {
   EXPECT_GE(json["decoding"]["rate"].get<double>(), 0.0);
   EXPECT_LE(json["decoding"]["rate"].get<double>(), 1.0);
   EXPECT_TRUE(fs::is_regular_file(report / "segmentation.md"));
+  // The speed beside the figures: a timing of this run, on the threads asked for.
+  EXPECT_EQ(json["timing"]["threads"].get<int>(), 2);
+  EXPECT_GT(json["timing"]["segment_decode_ms_per_image"].get<double>(), 0.0);
+  EXPECT_GT(json["timing"]["wall_s"].get<double>(), 0.0);
+  std::ifstream md_file(report / "segmentation.md");
+  const std::string md((std::istreambuf_iterator<char>(md_file)), std::istreambuf_iterator<char>());
+  EXPECT_NE(md.find("ms per image on one thread"), std::string::npos) << md;
 
   // Refuses an existing report without --overwrite; bad input exits 2 and writes nothing.
   EXPECT_EQ(RunYardstick("eval segmentation --quiet --dataset " + test.string() + " --out " + report.string()), 2);
