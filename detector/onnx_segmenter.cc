@@ -120,16 +120,7 @@ class OnnxSegmenter final : public Segmenter {
   }
 
   cv::Mat Segment(const Frame& frame) const override {
-    std::unique_ptr<cv::dnn::Net> net = Borrow();
-    cv::Mat mask;
-    try {
-      mask = Run(*net, frame.image);
-    } catch (...) {
-      Return(std::move(net));
-      throw;
-    }
-    Return(std::move(net));
-    return mask;
+    return WithNet([&](cv::dnn::Net& net) { return Run(net, frame.image); });
   }
 
   cv::Mat SegmentAfter(const Frame& frame, const cv::Mat& previous_mask) const override {
@@ -147,16 +138,7 @@ class OnnxSegmenter final : public Segmenter {
     const std::vector<cv::Rect> windows =
         CoarseRegions(reduced, 1.0 / kReduce, frame.image.size(),
                       CoarseRegionOptions{.threshold = 0, .margin_px = options_.crop_margin_px, .min_blob_px = 1});
-    std::unique_ptr<cv::dnn::Net> net = Borrow();
-    cv::Mat mask;
-    try {
-      mask = SegmentRegions(*net, Convert(frame.image), windows);
-    } catch (...) {
-      Return(std::move(net));
-      throw;
-    }
-    Return(std::move(net));
-    return mask;
+    return WithNet([&](cv::dnn::Net& net) { return SegmentRegions(net, Convert(frame.image), windows); });
   }
 
   int keyframe_interval() const override { return options_.keyframe_interval; }
@@ -193,6 +175,21 @@ class OnnxSegmenter final : public Segmenter {
   void Return(std::unique_ptr<cv::dnn::Net> net) const {
     std::lock_guard<std::mutex> lock(mutex_);
     pool_.push_back(std::move(net));
+  }
+
+  // `run` on a net borrowed from the pool for the call, returned whether or not it throws.
+  template <typename F>
+  cv::Mat WithNet(F&& run) const {
+    std::unique_ptr<cv::dnn::Net> net = Borrow();
+    cv::Mat mask;
+    try {
+      mask = run(*net);
+    } catch (...) {
+      Return(std::move(net));
+      throw;
+    }
+    Return(std::move(net));
+    return mask;
   }
 
   cv::Mat Convert(const cv::Mat& bgr) const {

@@ -28,7 +28,7 @@ struct OnnxSegmenterOptions {
   // the symmetries of the square in the order of estimator/dihedral_views.h; 1 = the frame as
   // it is. Costs one forward pass per view.
   int test_time_views = 1;
-  // Coarse to fine (docs/design/segmentation.md#coarse-to-fine): when > 0 and the frame's long
+  // Coarse to fine (docs/design/segmentation.md, "Coarse to fine and temporal reuse"): when > 0 and the frame's long
   // side exceeds it, one forward pass at this long side finds candidate regions
   // (detector/coarse_regions.h), and only those are segmented, as crops, at `fine_scale` of
   // full resolution with the test-time views; the rest of the mask is 0. 0 = the whole frame.
