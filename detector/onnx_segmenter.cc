@@ -37,6 +37,8 @@ void OnnxSegmenterOptions::Check() const {
     throw InputError(name + ": test_time_views " + std::to_string(test_time_views) + ": expected 1 to " +
                      std::to_string(kDihedralViews));
   }
+  if (!(uncertain_share >= 0 && uncertain_share < 1))
+    throw InputError(name + ": uncertain_share " + std::to_string(uncertain_share) + ": expected [0, 1)");
   if (coarse_side < 0) throw InputError(name + ": coarse_side " + std::to_string(coarse_side) + ": must be >= 0");
   if (!(coarse_threshold > 0 && coarse_threshold < 1))
     throw InputError(name + ": coarse_threshold " + std::to_string(coarse_threshold) + ": expected (0, 1)");
@@ -216,8 +218,7 @@ class OnnxSegmenter final : public Segmenter {
       cv::resize(bgr, input, size, 0, 0, cv::INTER_AREA);
     }
     const cv::Mat converted = Convert(input);
-    const cv::Mat probability = AverageOverDihedralViews(converted, options_.test_time_views,
-                                                         [&](const cv::Mat& view) { return Probability(net, view); });
+    const cv::Mat probability = ProbabilityOverViews(net, converted);
     cv::Mat full;
     if (reduced) {
       cv::resize(probability, full, bgr.size(), 0, 0, cv::INTER_LINEAR);
@@ -260,14 +261,38 @@ class OnnxSegmenter final : public Segmenter {
                             std::max(1, int(std::lround(crop.height * options_.fine_scale))));
         cv::resize(converted(crop), input, size, 0, 0, cv::INTER_AREA);
       }
-      cv::Mat probability = AverageOverDihedralViews(input, options_.test_time_views,
-                                                     [&](const cv::Mat& view) { return Probability(net, view); });
+      cv::Mat probability = ProbabilityOverViews(net, input);
       if (probability.size() != crop.size()) cv::resize(probability, probability, crop.size(), 0, 0, cv::INTER_LINEAR);
       cv::Mat region_mask = mask(region);
       cv::compare(probability(region - crop.tl()), options_.threshold, region_mask, cv::CMP_GT);
       if (options_.min_component_px > 0) DropSmallComponents(region_mask);
     }
     return mask;
+  }
+
+  // The mean probability over the test-time views (only the first where it is certain enough:
+  // uncertain_share).
+  cv::Mat ProbabilityOverViews(cv::dnn::Net& net, const cv::Mat& input) const {
+    const auto probability = [&](const cv::Mat& view) { return Probability(net, view); };
+    if (options_.test_time_views == 1 || options_.uncertain_share <= 0) {
+      return AverageOverDihedralViews(input, options_.test_time_views, probability);
+    }
+    const cv::Mat identity = Probability(net, input).clone();
+    if (UncertainShare(identity) <= options_.uncertain_share) return identity;
+    // AverageOverDihedralViews asks for view 0 (the identity) first: it gets the map above.
+    bool first = true;
+    return AverageOverDihedralViews(input, options_.test_time_views, [&](const cv::Mat& view) {
+      if (!first) return probability(view);
+      first = false;
+      return identity;
+    });
+  }
+
+  // Of the pixels above 0.2, the share below 0.8 (0 when none is above 0.2).
+  static double UncertainShare(const cv::Mat& probability) {
+    const int foreground = cv::countNonZero(probability > 0.2f);
+    if (foreground == 0) return 0.0;
+    return double(foreground - cv::countNonZero(probability >= 0.8f)) / foreground;
   }
 
   // The net's foreground probability for one preprocessed image, at that image's size. The map
@@ -354,6 +379,7 @@ OnnxSegmenterOptions ReadModelSidecar(const fs::path& json_path) {
   options.max_side = Integer(sidecar, "max_side", json_path);
   if (sidecar.contains("min_component_px")) options.min_component_px = Integer(sidecar, "min_component_px", json_path);
   if (sidecar.contains("test_time_views")) options.test_time_views = Integer(sidecar, "test_time_views", json_path);
+  if (sidecar.contains("uncertain_share")) options.uncertain_share = Number(sidecar, "uncertain_share", json_path);
   if (sidecar.contains("coarse_side")) options.coarse_side = Integer(sidecar, "coarse_side", json_path);
   if (sidecar.contains("coarse_threshold")) options.coarse_threshold = Number(sidecar, "coarse_threshold", json_path);
   if (sidecar.contains("crop_margin_px")) options.crop_margin_px = Integer(sidecar, "crop_margin_px", json_path);

@@ -28,6 +28,10 @@ struct OnnxSegmenterOptions {
   // the symmetries of the square in the order of estimator/dihedral_views.h; 1 = the frame as
   // it is. Costs one forward pass per view.
   int test_time_views = 1;
+  // With test_time_views > 1: when > 0, the views beyond the first run only on a frame or crop
+  // where more than this share of its foreground (probability > 0.2) is uncertain (0.2 to 0.8);
+  // elsewhere the first view's map is kept. 0 = the views everywhere.
+  double uncertain_share = 0.0;
   // Coarse to fine (docs/design/segmentation.md, "Coarse to fine and temporal reuse"): when > 0 and the frame's long
   // side exceeds it, one forward pass at this long side finds candidate regions
   // (detector/coarse_regions.h), and only those are segmented, as crops, at `fine_scale` of

@@ -234,6 +234,25 @@ TEST_F(OnnxSegmenterTest, TestTimeViewsOnANonSquareFrame) {
   EXPECT_GT(cv::countNonZero(four != one), 0) << "four views changed nothing: were they run?";
 }
 
+TEST_F(OnnxSegmenterTest, ViewsRunOnlyWhereTheFirstViewIsUncertain) {
+  OnnxSegmenterOptions options = ReadModelSidecar(kShippedModel);
+  Frame frame;
+  frame.image = cv::imread((test_split() / "images" / "000003.png").string(), cv::IMREAD_COLOR);
+  options.test_time_views = 1;
+  const cv::Mat one = MakeOnnxSegmenter(options)->Segment(frame);
+  options.test_time_views = 4;
+  const cv::Mat four = MakeOnnxSegmenter(options)->Segment(frame);
+  ASSERT_GT(cv::countNonZero(four != one), 0) << "the views must change something for this test to mean anything";
+  // Nearly all of the foreground would have to be uncertain: the first view is kept.
+  options.uncertain_share = 0.99;
+  EXPECT_EQ(cv::countNonZero(MakeOnnxSegmenter(options)->Segment(frame) != one), 0);
+  // Any uncertain pixel at all: the four views, exactly as without the gate.
+  options.uncertain_share = 1e-9;
+  EXPECT_EQ(cv::countNonZero(MakeOnnxSegmenter(options)->Segment(frame) != four), 0);
+  options.uncertain_share = 1.0;
+  EXPECT_THROW(MakeOnnxSegmenter(options), InputError);
+}
+
 TEST_F(OnnxSegmenterTest, ConcurrentCallersGetTheSameMasks) {
   const auto segmenter = MakeSegmenter("model:" + kShippedModel.string(), {});
   std::vector<Frame> frames(4);
@@ -295,6 +314,7 @@ TEST_F(OnnxSegmenterTest, BadSpecsAreInputErrorsNamingTheFile) {
                                                                               {"fine_scale", 0.0},
                                                                               {"fine_scale", 1.5},
                                                                               {"keyframe_interval", 0},
+                                                                              {"uncertain_share", -0.1},
                                                                               {"keyframe_interval", "often"}}) {
     j = sidecar;
     j[field] = value;
