@@ -37,6 +37,8 @@ void OnnxSegmenterOptions::Check() const {
     throw InputError(name + ": test_time_views " + std::to_string(test_time_views) + ": expected 1 to " +
                      std::to_string(kDihedralViews));
   }
+  if (small_image_px < 0)
+    throw InputError(name + ": small_image_px " + std::to_string(small_image_px) + ": must be >= 0");
   if (!(uncertain_share >= 0 && uncertain_share < 1))
     throw InputError(name + ": uncertain_share " + std::to_string(uncertain_share) + ": expected [0, 1)");
   if (coarse_side < 0) throw InputError(name + ": coarse_side " + std::to_string(coarse_side) + ": must be >= 0");
@@ -210,6 +212,7 @@ class OnnxSegmenter final : public Segmenter {
     if (bgr.empty() || bgr.type() != CV_8UC3) throw InputError(options_.name + ": expected an 8-bit BGR frame");
     const int long_side = std::max(bgr.cols, bgr.rows);
     if (options_.coarse_side > 0 && long_side > options_.coarse_side) return CoarseToFine(net, bgr);
+    if (std::min(bgr.cols, bgr.rows) < options_.small_image_px) return SmallImage(net, bgr);
     cv::Mat input = bgr;
     const bool reduced = options_.max_side > 0 && long_side > options_.max_side;
     if (reduced) {
@@ -233,6 +236,18 @@ class OnnxSegmenter final : public Segmenter {
     cv::compare(probability, options_.threshold, mask, cv::CMP_GT);
     if (options_.min_component_px > 0) DropSmallComponents(mask);
     return mask;
+  }
+
+  // A small image (a screenshot, a crop: the code fills it, often with no quiet zone) inside a
+  // white margin of a quarter of its long side, at its own scale: the net was trained on codes
+  // with quiet zones and surroundings, never on one filling the image. (Twice the size, as the
+  // classical segmenter searches small images again, takes codes past the largest the net saw.)
+  cv::Mat SmallImage(cv::dnn::Net& net, const cv::Mat& bgr) const {
+    const int pad = std::max(bgr.cols, bgr.rows) / 4;
+    cv::Mat padded;
+    cv::copyMakeBorder(bgr, padded, pad, pad, pad, pad, cv::BORDER_CONSTANT, cv::Scalar::all(255));
+    const cv::Mat probability = ProbabilityOverViews(net, Convert(padded));
+    return Threshold(probability(cv::Rect(pad, pad, bgr.cols, bgr.rows)));
   }
 
   // The mask from the net's crops where the coarse pass found candidates; 0 elsewhere.
@@ -379,6 +394,7 @@ OnnxSegmenterOptions ReadModelSidecar(const fs::path& json_path) {
   options.max_side = Integer(sidecar, "max_side", json_path);
   if (sidecar.contains("min_component_px")) options.min_component_px = Integer(sidecar, "min_component_px", json_path);
   if (sidecar.contains("test_time_views")) options.test_time_views = Integer(sidecar, "test_time_views", json_path);
+  if (sidecar.contains("small_image_px")) options.small_image_px = Integer(sidecar, "small_image_px", json_path);
   if (sidecar.contains("uncertain_share")) options.uncertain_share = Number(sidecar, "uncertain_share", json_path);
   if (sidecar.contains("coarse_side")) options.coarse_side = Integer(sidecar, "coarse_side", json_path);
   if (sidecar.contains("coarse_threshold")) options.coarse_threshold = Number(sidecar, "coarse_threshold", json_path);

@@ -32,6 +32,9 @@ struct OnnxSegmenterOptions {
   // where more than this share of its foreground (probability > 0.2) is uncertain (0.2 to 0.8);
   // elsewhere the first view's map is kept. 0 = the views everywhere.
   double uncertain_share = 0.0;
+  // Images whose shorter side is under this (screenshots, crops, where a code fills the image)
+  // are segmented inside a white margin of a quarter of their long side. 0 = off.
+  int small_image_px = 0;
   // Coarse to fine (docs/design/segmentation.md, "Coarse to fine and temporal reuse"): when > 0 and the frame's long
   // side exceeds it, one forward pass at this long side finds candidate regions
   // (detector/coarse_regions.h), and only those are segmented, as crops, at `fine_scale` of

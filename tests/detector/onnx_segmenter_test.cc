@@ -7,11 +7,13 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <thread>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/coco.h"
 #include "core/error.h"
 #include "core/json_io.h"
 #include "detector/front_half.h"
@@ -253,6 +255,44 @@ TEST_F(OnnxSegmenterTest, ViewsRunOnlyWhereTheFirstViewIsUncertain) {
   EXPECT_THROW(MakeOnnxSegmenter(options), InputError);
 }
 
+TEST_F(OnnxSegmenterTest, ASmallImageACodeFillsIsSegmentedInsideAWhiteMargin) {
+  // Each test image's codes cut out with no quiet zone: the code fills its image, as in a
+  // screenshot or a crop, which the net never saw in training.
+  const std::vector<CocoImage> images = ReadCocoAnnotations(test_split() / "annotations.json");
+  OnnxSegmenterOptions options = ReadModelSidecar(kShippedModel);
+  options.test_time_views = 1;
+  options.small_image_px = 0;
+  const auto plain = MakeOnnxSegmenter(options);
+  options.small_image_px = 400;
+  const auto margin = MakeOnnxSegmenter(options);
+  int codes = 0, read_plain = 0, read_margin = 0;
+  for (const CocoImage& image : images) {
+    const cv::Mat pixels = cv::imread((test_split() / "images" / image.file_name).string(), cv::IMREAD_COLOR);
+    for (const CocoCode& code : image.codes) {
+      std::vector<cv::Point2f> corners;
+      for (const auto& c : code.corners) corners.emplace_back(static_cast<float>(c.x), static_cast<float>(c.y));
+      const cv::Rect box = cv::boundingRect(corners) & cv::Rect(0, 0, pixels.cols, pixels.rows);
+      Frame frame;
+      frame.image = pixels(box).clone();
+      ++codes;
+      const auto reads = [&](const Segmenter& segmenter) {
+        for (const auto& found : DetectCodes(frame, segmenter).codes)
+          if (found.payload == code.payload) return 1;
+        return 0;
+      };
+      read_plain += reads(*plain);
+      read_margin += reads(*margin);
+      const cv::Mat mask = margin->Segment(frame);
+      EXPECT_EQ(mask.size(), frame.image.size());
+    }
+  }
+  std::cout << "codes cut out of their images: " << read_margin << " of " << codes << " read inside the margin, "
+            << read_plain << " without" << std::endl;
+  ASSERT_GE(codes, 6);
+  EXPECT_GE(read_margin, read_plain) << read_margin << " against " << read_plain << " of " << codes;
+  EXPECT_GE(read_margin, codes - 2) << read_margin << " of " << codes << " read inside the margin";
+}
+
 TEST_F(OnnxSegmenterTest, ConcurrentCallersGetTheSameMasks) {
   const auto segmenter = MakeSegmenter("model:" + kShippedModel.string(), {});
   std::vector<Frame> frames(4);
@@ -315,6 +355,7 @@ TEST_F(OnnxSegmenterTest, BadSpecsAreInputErrorsNamingTheFile) {
                                                                               {"fine_scale", 1.5},
                                                                               {"keyframe_interval", 0},
                                                                               {"uncertain_share", -0.1},
+                                                                              {"small_image_px", -1},
                                                                               {"keyframe_interval", "often"}}) {
     j = sidecar;
     j[field] = value;

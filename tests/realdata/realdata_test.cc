@@ -34,7 +34,7 @@ namespace {
 // front half improves, never lower them to make a change pass.
 const std::map<std::string, int> kFloors = {{"qrcode-1", 8}, {"qrcode-2", 45}, {"qrcode-3", 15}};
 // The same with the shipped learned segmenter (trained on renders only: the sim-to-real check).
-const std::map<std::string, int> kLearnedFloors = {{"qrcode-1", 5}, {"qrcode-2", 29}, {"qrcode-3", 14}};
+const std::map<std::string, int> kLearnedFloors = {{"qrcode-1", 5}, {"qrcode-2", 33}, {"qrcode-3", 16}};
 
 struct Sample {
   fs::path image;

@@ -88,11 +88,15 @@ TEST_F(TrainCliTest, FewStepsLowerTheLossAndExportRunsInCvDnn) {
 
   // --export-only rewrites the inference settings of the sidecar, leaving the weights alone;
   // the C++ segmenter reads them back.
-  ASSERT_EQ(RunYardstick("train --export-only --out " + model.string() + " --test-time-views 4 --min-component-px 10"),
+  ASSERT_EQ(RunYardstick("train --export-only --out " + model.string() +
+                         " --test-time-views 4 --min-component-px 10 --small-image-px 300"),
             0);
   const Json exported = ReadJsonFile(model.string() + ".json");
   EXPECT_EQ(exported["test_time_views"], 4);
   EXPECT_EQ(exported["min_component_px"], 10);
+  EXPECT_EQ(exported["small_image_px"], 300);
+  EXPECT_EQ(ReadModelSidecar(model.string() + ".json").small_image_px, 300);
+  EXPECT_EQ(RunYardstick("train --export-only --out " + model.string() + " --small-image-px -5"), 2);
   EXPECT_EQ(exported["onnx_sha256"], sidecar["onnx_sha256"]);
   EXPECT_EQ(ReadModelSidecar(model.string() + ".json").test_time_views, 4);
   EXPECT_EQ(RunYardstick("train --export-only --out " + model.string() + " --test-time-views 9"), 2);

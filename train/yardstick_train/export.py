@@ -49,6 +49,7 @@ def export(net, out, state):
         "max_side": state["max_side"],
         "min_component_px": state.get("min_component_px", 0),
         "test_time_views": state.get("test_time_views", 1),
+        "small_image_px": state.get("small_image_px", 0),
         "command": state.get("command_first", state["command"]),
         "resumed_with": state["command"] if "command_first" in state else None,
         "seed": state["seed"],

@@ -45,6 +45,9 @@ def parse_args(argv):
     p.add_argument("--test-time-views", type=int, default=None,
                    help="written to the sidecar: inference averages the net over this many mirrored/turned views "
                         "of each frame, 1 to 8 (default 1; the per-epoch validation always uses 1)")
+    p.add_argument("--small-image-px", type=int, default=None,
+                   help="written to the sidecar: inference segments an image whose shorter side is under this "
+                        "inside a white margin (default 0: off)")
     p.add_argument("--log-every", type=int, default=25, help="steps between loss lines")
     p.add_argument("--checkpoint-every", type=int, default=100, help="steps between checkpoints")
     p.add_argument("--init", default="", help="start from the weights of this checkpoint (a fine-tune; a new schedule)")
@@ -67,6 +70,8 @@ def parse_args(argv):
         raise data.InputError(f"--min-component-px {args.min_component_px}: must be >= 0")
     if args.threshold is not None and not 0.0 < args.threshold < 1.0:
         raise data.InputError(f"--threshold {args.threshold}: expected (0, 1)")
+    if args.small_image_px is not None and args.small_image_px < 0:
+        raise data.InputError(f"--small-image-px {args.small_image_px}: must be >= 0")
     if args.test_time_views is not None and not 1 <= args.test_time_views <= 8:
         raise data.InputError(f"--test-time-views {args.test_time_views}: expected 1 to 8")
     if args.crop % (2 ** args.depth):
@@ -136,6 +141,8 @@ def run(argv):
             state["min_component_px"] = args.min_component_px
         if args.test_time_views is not None:
             state["test_time_views"] = args.test_time_views
+        if args.small_image_px is not None:
+            state["small_image_px"] = args.small_image_px
         net = models.build(state["arch"], state["width"], state["depth"])
         net.load_state_dict(state["model"])
         export.export(net, args.out, state)
@@ -171,6 +178,7 @@ def run(argv):
         "threshold": 0.5 if args.threshold is None else args.threshold,
         "min_component_px": args.min_component_px or 0,
         "test_time_views": args.test_time_views or 1,
+        "small_image_px": args.small_image_px or 0,
         "dataset": {"path": os.path.abspath(args.dataset), "train_images": len(train_images),
                     "val_images_scored": len(val_images), "manifest": data.read_manifest(args.dataset)},
     }
