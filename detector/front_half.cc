@@ -87,8 +87,11 @@ std::vector<FrameDetections> RunFrontHalf(FrameSource& source, const Segmenter& 
                                           const FrontHalfOptions& options) {
   options.Check();
   std::vector<FrameDetections> all;
-  // Whole keyframe intervals per batch, so every batch starts on a keyframe.
-  const int batch_size = 2 * ThreadCount(options.jobs) * std::max(1, segmenter.keyframe_interval());
+  // Whole keyframe intervals per batch, so every batch starts on a keyframe: two frames a thread
+  // without temporal reuse, else one interval a thread (the batch is held in memory: K frames a
+  // thread, 12 x 6 MB at 1440 x 1440 with the video settings).
+  const int interval = std::max(1, segmenter.keyframe_interval());
+  const int batch_size = (interval == 1 ? 2 : interval) * ThreadCount(options.jobs);
   Progress progress("detect", source.frame_count().value_or(0), options.quiet);
   bool more = true;
   while (more) {

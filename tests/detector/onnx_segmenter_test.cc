@@ -201,6 +201,35 @@ TEST_F(OnnxSegmenterTest, VideoDetectionsDoNotDependOnTheThreadCount) {
     }
   }
   EXPECT_GE(kept, 0.85 * decoded) << kept << " of " << decoded << " readings kept";
+
+  // RunFrontHalf reads batches of whole keyframe intervals from a source (one interval a thread
+  // here: batches of 4 and 12 frames over 10) and gives what DetectInSequence gives.
+  class VectorSource final : public FrameSource {
+   public:
+    explicit VectorSource(const std::vector<Frame>& frames) : frames_(frames) {}
+    const CameraModel& camera() const override { return camera_; }
+    std::optional<int> frame_count() const override { return static_cast<int>(frames_.size()); }
+    bool Next(Frame* frame) override {
+      if (next_ == frames_.size()) return false;
+      *frame = frames_[next_++];
+      return true;
+    }
+    std::string description() const override { return "memory:pan"; }
+
+   private:
+    const std::vector<Frame>& frames_;
+    CameraModel camera_;
+    size_t next_ = 0;
+  };
+  for (int jobs : {1, 3}) {
+    VectorSource source(video);
+    const std::vector<FrameDetections> streamed = RunFrontHalf(source, *tracked, {.jobs = jobs, .quiet = true});
+    ASSERT_EQ(streamed.size(), one.size());
+    for (size_t f = 0; f < one.size(); ++f) {
+      ASSERT_EQ(streamed[f].codes.size(), one[f].codes.size()) << "frame " << f << ", " << jobs << " jobs";
+      for (size_t c = 0; c < one[f].codes.size(); ++c) EXPECT_EQ(streamed[f].codes[c].quad, one[f].codes[c].quad);
+    }
+  }
   EXPECT_GE(decoded, 10) << "the pan should show a code in every frame";
 }
 
