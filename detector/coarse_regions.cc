@@ -14,18 +14,25 @@ std::vector<cv::Rect> MergeOverlapping(std::vector<cv::Rect> boxes) {
   const auto touch = [](const cv::Rect& a, const cv::Rect& b) {
     return a.x <= b.x + b.width && b.x <= a.x + a.width && a.y <= b.y + b.height && b.y <= a.y + a.height;
   };
+  // Passes of O(n^2) until one merges nothing (a box that grew may reach one it had passed):
+  // a speckled coarse map of a thousand blobs stays milliseconds.
   bool merged = true;
   while (merged) {
     merged = false;
-    for (size_t i = 0; i < boxes.size() && !merged; ++i) {
-      for (size_t j = i + 1; j < boxes.size(); ++j) {
-        if (!touch(boxes[i], boxes[j])) continue;
-        boxes[i] = boxes[i] | boxes[j];
-        boxes.erase(boxes.begin() + static_cast<std::ptrdiff_t>(j));
-        merged = true;
-        break;
+    std::vector<cv::Rect> kept;
+    for (cv::Rect box : boxes) {
+      for (size_t k = 0; k < kept.size();) {
+        if (touch(kept[k], box)) {
+          box |= kept[k];
+          kept.erase(kept.begin() + static_cast<std::ptrdiff_t>(k));
+          merged = true;
+        } else {
+          ++k;
+        }
       }
+      kept.push_back(box);
     }
+    boxes.swap(kept);
   }
   std::sort(boxes.begin(), boxes.end(),
             [](const cv::Rect& a, const cv::Rect& b) { return a.y != b.y ? a.y < b.y : a.x < b.x; });

@@ -58,6 +58,16 @@ TEST(CoarseRegionsTest, MergingIsAFixedPointWhateverTheOrder) {
                                  [](const cv::Rect& a, const cv::Rect& b) { return a.x > b.x; }));
 }
 
+TEST(CoarseRegionsTest, ASpeckledMapOfThousandsOfBlobsMergesToTheirBoundingBoxes) {
+  // A checkerboard of 2 x 2 blobs 1 px apart: 2,500 blobs whose boxes (margin 1) all touch.
+  cv::Mat probability(150, 150, CV_32F, cv::Scalar(0));
+  for (int y = 0; y < 150; y += 3)
+    for (int x = 0; x < 150; x += 3) probability(cv::Rect(x, y, 2, 2)).setTo(0.9);
+  const auto regions = CoarseRegions(probability, 1.0, cv::Size(150, 150), {.margin_px = 1, .min_blob_px = 4});
+  ASSERT_EQ(regions.size(), 1u);
+  EXPECT_EQ(regions[0], cv::Rect(0, 0, 150, 150));
+}
+
 TEST(CoarseRegionsTest, CropsGrowToTheNetsMultipleInsideTheFrame) {
   // Full resolution: 50 x 70 -> 64 x 96, about the region's centre.
   EXPECT_EQ(CropWithContext(cv::Rect(100, 100, 50, 70), cv::Size(640, 480), 32, 1.0), cv::Rect(93, 87, 64, 96));
