@@ -244,18 +244,22 @@ TEST_F(OnnxSegmenterTest, SmallComponentsAreDropped) {
   EXPECT_EQ(cv::countNonZero(MakeOnnxSegmenter(options)->Segment(frame)), 0);
 }
 
-TEST_F(OnnxSegmenterTest, TestTimeViewsOnANonSquareFrame) {
+// The shipped model's mask of `frame` with `views` test-time views (other options as shipped).
+cv::Mat SegmentWithViews(const Frame& frame, int views) {
   OnnxSegmenterOptions options = ReadModelSidecar(kShippedModel);
+  options.test_time_views = views;
+  return MakeOnnxSegmenter(options)->Segment(frame);
+}
+
+TEST_F(OnnxSegmenterTest, TestTimeViewsOnANonSquareFrame) {
   Frame frame;
   const cv::Mat image = cv::imread((test_split() / "images" / "000003.png").string(), cv::IMREAD_COLOR);
   const cv::Mat truth = cv::imread((test_split() / "masks" / "000003.png").string(), cv::IMREAD_GRAYSCALE);
   // Not square and not a multiple of the net's 32: the transposed views pad differently.
   const cv::Rect roi(0, 0, image.cols - 17, image.rows - 90);
   frame.image = image(roi).clone();
-  options.test_time_views = 1;
-  const cv::Mat one = MakeOnnxSegmenter(options)->Segment(frame);
-  options.test_time_views = 4;
-  const cv::Mat four = MakeOnnxSegmenter(options)->Segment(frame);
+  const cv::Mat one = SegmentWithViews(frame, 1);
+  const cv::Mat four = SegmentWithViews(frame, 4);
   ASSERT_EQ(four.size(), frame.image.size());
   ASSERT_GT(cv::countNonZero(truth(roi)), 0);
   // The views are mapped back where they belong: the averaged mask still fits the codes and
@@ -266,13 +270,12 @@ TEST_F(OnnxSegmenterTest, TestTimeViewsOnANonSquareFrame) {
 }
 
 TEST_F(OnnxSegmenterTest, ViewsRunOnlyWhereTheFirstViewIsUncertain) {
-  OnnxSegmenterOptions options = ReadModelSidecar(kShippedModel);
   Frame frame;
   frame.image = cv::imread((test_split() / "images" / "000003.png").string(), cv::IMREAD_COLOR);
-  options.test_time_views = 1;
-  const cv::Mat one = MakeOnnxSegmenter(options)->Segment(frame);
+  const cv::Mat one = SegmentWithViews(frame, 1);
+  const cv::Mat four = SegmentWithViews(frame, 4);
+  OnnxSegmenterOptions options = ReadModelSidecar(kShippedModel);
   options.test_time_views = 4;
-  const cv::Mat four = MakeOnnxSegmenter(options)->Segment(frame);
   ASSERT_GT(cv::countNonZero(four != one), 0) << "the views must change something for this test to mean anything";
   // Nearly all of the foreground would have to be uncertain: the first view is kept.
   options.uncertain_share = 0.99;
