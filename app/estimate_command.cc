@@ -28,6 +28,7 @@ struct EstimateFlags {
   std::string segmenter = "classical", keypoints = "datazone", pnp = "ippe", method = "paper", position;
   bool no_dbscan = false, no_correction = false, quiet = false, keypoints_given = false;
   bool disambiguate = false, refine_pose = false, fuse_code_pose = false, consensus = false, all_references = false;
+  bool rolling_shutter = false;
   double inventory_side_m = 0.2, fps = 30.0;
   int jobs = 0;
   EstimatorOptions options;
@@ -54,6 +55,7 @@ int RunEstimate(EstimateFlags& flags) {
   if (!flags.site_map.empty()) options.references.site_map = ReadSiteMap(flags.site_map);
   options.inventory_side_m = flags.inventory_side_m;
   if (flags.refine_pose) options.refine_pose = true;
+  if (flags.rolling_shutter) options.rolling_shutter = true;
   if (!flags.calibration.empty()) ApplyCalibrationMode(flags.calibration, options);
   if (!flags.reference_sd.empty()) options.reference_prior = ParseReferencePrior(flags.reference_sd);
   options.num_threads = flags.jobs;
@@ -136,6 +138,12 @@ void RegisterEstimateCommand(CLI::App& app, CommandAction& action) {
                 "Add each inventory code's own PnP distance (its side known) to --position reprojection");
   cmd->add_flag("--consensus", flags->consensus,
                 "Drop outlier frames at the --position reprojection solution, solve again");
+  cmd->add_flag("--rolling-shutter", flags->rolling_shutter,
+                "Poses and rays with each point seen at its row's time (needs --refine-pose; readout: --readout, "
+                "else the self-calibration's)");
+  cmd->add_option("--readout", flags->options.rolling_shutter_readout_s,
+                  "Rolling-shutter readout, first row to last, seconds (0 = estimate it with --calibration)")
+      ->capture_default_str();
   cmd->add_option("--calibration", flags->calibration, "Self-calibration: off | plain | rolling | full (best: full)");
   cmd->add_option("--calibration-views", flags->options.calibration.max_views, "Views the calibration uses (0 = all)")
       ->capture_default_str();

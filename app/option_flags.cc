@@ -30,6 +30,8 @@ constexpr FieldFlag kFieldFlags[] = {
     {"estimate", "fuse_code_pose", "--fuse-code-pose"},
     {"estimate", "reprojection_consensus", "--consensus"},
     {"estimate", "calibration_max_views", "--calibration-views"},
+    {"estimate", "rolling_shutter", "--rolling-shutter"},
+    {"estimate", "rolling_shutter_readout_s", "--readout"},
     {"train", "dataset", "--dataset"},
     {"train", "out", "--out"},
     {"train", "arch", "--arch"},

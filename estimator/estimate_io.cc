@@ -80,6 +80,7 @@ Json EstimateToJson(const DetectionsHeader& header, const EstimatorOptions& opti
   variant["all_references"] = options.references.all_references;
   variant["site_map_references"] = options.references.site_map.size();
   variant["calibrate"] = options.self_calibrate;
+  if (options.rolling_shutter) variant["rolling_shutter"] = true;  // absent: off
   if (options.reference_prior.enabled()) {
     const ReferencePrior& r = options.reference_prior;
     variant["reference_sd"] = {{"position_m", r.position_sd_m},
@@ -104,6 +105,12 @@ Json EstimateToJson(const DetectionsHeader& header, const EstimatorOptions& opti
     summary["alternatives_chosen"] = result.alternatives_chosen;
   }
   if (result.pose_sigma_px > 0.0) summary["pose_sigma_px"] = Finite(result.pose_sigma_px, "pose_sigma_px");
+  if (options.rolling_shutter) {
+    summary["rolling_shutter_readout_s"] = Finite(result.rolling_shutter_readout_s, "rolling_shutter_readout_s");
+    summary["rolling_shutter_readout_from"] = result.rolling_shutter_readout_calibrated ? "calibration"
+                                              : result.rolling_shutter_readout_s > 0.0  ? "given"
+                                                                                        : "none";
+  }
 
   Json frames = Json::array();
   for (const FrameEstimate& f : result.frames) {
@@ -115,6 +122,11 @@ Json EstimateToJson(const DetectionsHeader& header, const EstimatorOptions& opti
       frame["T_world_camera"] = FinitePose(f.pose.T_world_camera, "T_world_camera");
       frame["reprojection_rms_px"] = Finite(f.pose.rms_reprojection_px, "reprojection_rms_px");
       if (f.pose.references > 1) frame["references"] = f.pose.references;  // --all-references joined more codes
+      if (f.pose.rolling_shutter.active()) {
+        const RollingShutterMotion& m = f.pose.rolling_shutter;
+        frame["camera_motion"] = {{"angular_velocity_rad_s", Vector(m.angular_velocity, "angular_velocity_rad_s")},
+                                  {"linear_velocity_m_s", Vector(m.linear_velocity, "linear_velocity_m_s")}};
+      }
       if (f.pose.has_alternative) {
         frame["T_world_camera_alternative"] =
             FinitePose(f.pose.T_world_camera_alternative, "T_world_camera_alternative");

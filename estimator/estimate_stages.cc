@@ -10,6 +10,7 @@
 #include "core/parallel_for.h"
 #include "estimator/pose/pose_ambiguity.h"
 #include "estimator/pose/pose_refinement.h"
+#include "estimator/pose/rolling_shutter.h"
 #include "estimator/position/code_centre.h"
 #include "estimator/position/dbscan.h"
 #include "estimator/position/ray_least_squares.h"
@@ -120,6 +121,20 @@ std::vector<CalibrationView> CalibrationViews(const std::vector<FrameDetections>
   return views;
 }
 
+void SetRollingShutterMotion(const std::vector<FrameDetections>& detections, double readout_s, int image_height,
+                             std::vector<FrameEstimate>& frames) {
+  std::vector<RollingShutterMotion> motions(frames.size());
+  for (size_t f = 0; f < frames.size(); ++f) {
+    RollingShutterMotion& m = motions[f];
+    if (frames[f].pose.status != FramePoseStatus::kOk ||
+        !CameraMotion(detections, frames, f, &m.angular_velocity, &m.linear_velocity))
+      continue;
+    m.readout_s = readout_s;
+    m.image_height = image_height;
+  }
+  for (size_t f = 0; f < frames.size(); ++f) frames[f].pose.rolling_shutter = motions[f];
+}
+
 DisambiguationCounts DisambiguatePoses(std::vector<FrameEstimate>& frames) {
   DisambiguationCounts counts;
   std::vector<PoseChoiceFrame> choice_frames(frames.size());
@@ -166,7 +181,8 @@ double RefinePoses(const std::vector<FrameDetections>& detections, const std::ve
     // The points the pose was solved from (gated, every reference code with --all-references).
     const Correspondences points = ReferenceCorrespondences(detections[f], classified[f], primary, camera,
                                                             options.keypoints, pnp_used, options.references);
-    refined[f] = RefineMarkerPose(points.object, points.image, camera, pose.T_camera_marker, refine);
+    refined[f] =
+        RefineMarkerPose(points.object, points.image, camera, pose.T_camera_marker, refine, pose.rolling_shutter);
     if (!refined[f].ok || !options.refine_pose) return;
     const Pose T_world_camera = CameraPoseInWorld(pose.T_world_marker, refined[f].T_camera_marker);
     if (T_world_camera.matrix().allFinite()) {
@@ -223,6 +239,14 @@ Clustered LargestClusterOfDronePositions(const std::vector<Sighting>& counted, c
   return out;
 }
 
+// The camera's pose when the row of the code's centre (the ray `ray_camera`) was exposed: the
+// frame's pose under a global shutter.
+Pose CentreTimePose(const FramePose& pose, const CameraModel& camera, const Eigen::Vector3d& ray_camera) {
+  if (!pose.rolling_shutter.active()) return pose.T_world_camera;
+  const double dt = pose.rolling_shutter.RowTime(camera.Project(ray_camera).y());
+  return CameraPoseAtTime(pose.T_world_camera, pose.rolling_shutter, dt);
+}
+
 // World rays from each kept sighting's drone position through the code's centre; a sighting
 // whose ray is not finite is left out, the others are marked kept in `frames`.
 struct CodeRays {
@@ -238,9 +262,10 @@ CodeRays RaysThroughTheCentre(const std::vector<Sighting>& kept, const std::vect
   for (const Sighting& s : kept) {
     const FramePose& pose = frames[s.frame].pose;
     const Eigen::Vector3d ray_camera = CodeCentreRay(camera, detections[s.frame].codes[s.code], keypoints);
+    const Pose T_world_camera = CentreTimePose(pose, camera, ray_camera);
     Ray ray;
-    ray.origin = pose.drone_position;
-    ray.direction = (pose.T_world_camera.linear() * ray_camera).normalized();
+    ray.origin = T_world_camera.translation();
+    ray.direction = (T_world_camera.linear() * ray_camera).normalized();
     if (!ray.direction.allFinite() || !ray.origin.allFinite()) continue;  // a non-finite centre
     out.rays.push_back(ray);
     out.sightings.push_back(s);
@@ -258,14 +283,18 @@ struct CodeRange {
 // Camera-to-centre distance of an inventory code from its own PnP (IPPE, then Ceres), with the
 // standard deviation of that distance from the refinement's covariance scaled by the code's own
 // residual variance (the solver calibrates it further: range_variance_scale).
-CodeRange OwnRange(const CodeDetection& code, const CameraModel& camera, const EstimatorOptions& options) {
+// With a rolling shutter, the code's pose is the camera's at the frame time and the distance
+// is from where the camera was at the centre's row time `centre_dt_s` (the ray's origin).
+CodeRange OwnRange(const CodeDetection& code, const CameraModel& camera, const EstimatorOptions& options,
+                   const RollingShutterMotion& rolling_shutter, double centre_dt_s) {
   CodeRange out;
   const Correspondences points = KeypointCorrespondences(code, options.keypoints, options.inventory_side_m);
   const PnpResult pnp = SolveMarkerPose(points.object, points.image, camera, PnpMethod::kIppe);
   if (pnp.status != PnpStatus::kOk) return out;
-  const PoseRefinement refined = RefineMarkerPose(points.object, points.image, camera, pnp.T_camera_marker, {});
+  const PoseRefinement refined =
+      RefineMarkerPose(points.object, points.image, camera, pnp.T_camera_marker, {}, rolling_shutter);
   if (!refined.ok || refined.dof <= 0) return out;
-  const Eigen::Vector3d t = refined.T_camera_marker.translation();
+  const Eigen::Vector3d t = PointAtTime(rolling_shutter, refined.T_camera_marker.translation(), centre_dt_s);
   const Eigen::Vector3d u = t.normalized();
   const double sigma2_px = std::max(refined.chi2_px2 / refined.dof, 1e-4);
   const double variance = sigma2_px * u.dot(refined.information_inverse.block<3, 3>(3, 3) * u);
@@ -284,8 +313,14 @@ ReprojectionPositionResult ReprojectedPosition(const CodeRays& rays, const Eigen
   ReprojectionPositionOptions reprojection_options;
   if (options.reprojection_consensus) reprojection_options.consensus_chi2 = 13.82;
   std::vector<CodeRange> ranges(options.fuse_code_pose ? rays.sightings.size() : 0);
+  auto centre_dt = [&](size_t k) {
+    const RollingShutterMotion& motion = frames[rays.sightings[k].frame].pose.rolling_shutter;
+    return motion.RowTime(camera.Project(rays.rays_in_camera[k]).y());
+  };
   ParallelFor(ranges.size(), options.num_threads, [&](size_t k) {
-    ranges[k] = OwnRange(detections[rays.sightings[k].frame].codes[rays.sightings[k].code], camera, options);
+    const Sighting& s = rays.sightings[k];
+    ranges[k] = OwnRange(detections[s.frame].codes[s.code], camera, options, frames[s.frame].pose.rolling_shutter,
+                         centre_dt(k));
   });
   std::vector<PositionObservation> observations;
   observations.reserve(rays.sightings.size());
@@ -293,7 +328,10 @@ ReprojectionPositionResult ReprojectedPosition(const CodeRays& rays, const Eigen
     const Sighting& s = rays.sightings[k];
     const FramePose& pose = frames[s.frame].pose;
     PositionObservation o;
-    o.T_camera_world = pose.T_world_camera.inverse(Eigen::Isometry);
+    // The camera when the centre's row was exposed (the frame's pose under a global shutter);
+    // T_camera_world = T_camera_marker T_marker_world keeps holding with T_marker_world as is.
+    o.T_camera_world =
+        CameraPoseAtTime(pose.T_world_camera, pose.rolling_shutter, centre_dt(k)).inverse(Eigen::Isometry);
     o.T_marker_world = pose.T_world_marker.inverse(Eigen::Isometry);
     o.pixel = camera.Project(rays.rays_in_camera[k]);  // the undistorted fit's centre, back in raw pixels
     if (pose.has_covariance) o.pose_covariance = pose.covariance;

@@ -74,6 +74,13 @@ double RefinePoses(const std::vector<FrameDetections>& detections, const std::ve
                    const CameraModel& camera, PnpMethod pnp_used, const EstimatorOptions& options,
                    std::vector<FrameEstimate>& frames);
 
+// Stage 3b (--rolling-shutter): each posed frame's camera motion over its readout of
+// `readout_s` (rows: image_height), from the posed frames beside it (central differences; a
+// frame without a posed neighbour stays a global-shutter one). All motions are computed from
+// the poses as they are, then set.
+void SetRollingShutterMotion(const std::vector<FrameDetections>& detections, double readout_s, int image_height,
+                             std::vector<FrameEstimate>& frames);
+
 // Stage 4: one inventory code's world position from the frames it was seen in: the posed ones,
 // DBSCAN over their drone positions (keeping the largest cluster), rays through its centre, then
 // the pairwise mean, the ray least squares or the reprojection solve (options.position). Writes

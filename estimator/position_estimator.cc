@@ -49,6 +49,11 @@ void EstimatorOptions::Check() const {
   if (reprojection_consensus && position != PositionMethod::kReprojection) {
     throw OptionError("reprojection_consensus", "needs the reprojection position method");
   }
+  if (!(rolling_shutter_readout_s >= 0.0) || !(rolling_shutter_readout_s <= 1.0)) {
+    throw OptionError("rolling_shutter_readout_s",
+                      "= " + std::to_string(rolling_shutter_readout_s) + ": must be a time in seconds, 0 to 1");
+  }
+  if (rolling_shutter && !refine_pose) throw OptionError("rolling_shutter", "needs the Ceres pose refinement");
 }
 
 std::string_view ToString(PositionMethod method) {
@@ -169,8 +174,25 @@ EstimateResult EstimatePositions(const DetectionsHeader& header, const std::vect
   }
   const Clock::time_point disambiguated = Clock::now();
 
+  if (options.rolling_shutter) {
+    result.rolling_shutter_readout_s = options.rolling_shutter_readout_s;
+    if (!(result.rolling_shutter_readout_s > 0.0) && result.calibration.ok() && result.calibration.readout_estimated) {
+      result.rolling_shutter_readout_s = result.calibration.readout_s;
+      result.rolling_shutter_readout_calibrated = true;
+    }
+  }
   if (options.refine_pose || options.position == PositionMethod::kReprojection) {
     result.pose_sigma_px = RefinePoses(frames, posed.classified, camera, result.pnp_used, options, result.frames);
+    // With a rolling shutter: the motion from the poses, the poses again under it, and the motion
+    // once more from those (the rays use it). The first motion comes from poses that absorbed the
+    // shutter's distortion, but neighbours absorb it alike, so their difference is hardly biased.
+    if (result.rolling_shutter_readout_s > 0.0) {
+      for (int pass = 0; pass < 2; ++pass) {
+        SetRollingShutterMotion(frames, result.rolling_shutter_readout_s, camera.height, result.frames);
+        result.pose_sigma_px = RefinePoses(frames, posed.classified, camera, result.pnp_used, options, result.frames);
+      }
+      SetRollingShutterMotion(frames, result.rolling_shutter_readout_s, camera.height, result.frames);
+    }
   }
   const Clock::time_point refined_at = Clock::now();
 

@@ -64,6 +64,13 @@ struct EstimatorOptions {
   // pattern points (any --keypoints: the calibration reads them from the detections).
   bool self_calibrate = false;
   SelfCalibrationOptions calibration;
+  // --rolling-shutter (needs --refine-pose): each ground-code point projected from where the
+  // camera was when its row was exposed, and each ray cast from there through the code's centre
+  // (pose/rolling_shutter.h), the camera's motion from the posed neighbour frames. The readout
+  // is rolling_shutter_readout_s (--readout) when given, else the self-calibration's estimate;
+  // with neither, the frames are taken as global-shutter ones.
+  bool rolling_shutter = false;
+  double rolling_shutter_readout_s = 0.0;
   // --reference-sd: the reference code's survey and print tolerances, added to every located
   // code's covariance (reference_prior.h); none by default, the typical ones in --method best.
   ReferencePrior reference_prior;
@@ -152,6 +159,10 @@ struct EstimateResult {
   // --calibration: what the flight gave (calibration.camera is the camera every stage used when ok).
   bool calibration_attempted = false;
   SelfCalibration calibration;
+  // --rolling-shutter: the readout the poses and rays used (0: none known, global shutter) and
+  // whether it came from the self-calibration.
+  double rolling_shutter_readout_s = 0.0;
+  bool rolling_shutter_readout_calibrated = false;
   EstimateTimings timings;  // not deterministic; written apart
 };
 

@@ -16,6 +16,7 @@
 #include "estimator/detection.h"
 #include "estimator/pose/pnp.h"
 #include "estimator/pose/pose_refinement.h"
+#include "estimator/pose/rolling_shutter.h"
 #include "estimator/pose/site_map.h"
 
 namespace yardstick {
@@ -68,6 +69,9 @@ struct FramePose {
   double rms_alternative_px = 0.0;
   bool alternative_chosen = false;  // disambiguation swapped the two (the alternative was IPPE's best)
   bool refined = false;             // Ceres refined T_camera_marker
+  // The camera's motion over the frame's readout (--rolling-shutter; inactive otherwise): the
+  // refinement, the rays and the reprojection solve see each point from its row's time.
+  RollingShutterMotion rolling_shutter;
   // Covariance of T_camera_marker (pose_refinement.h convention), when has_covariance.
   bool has_covariance = false;
   Matrix6d covariance = Matrix6d::Zero();

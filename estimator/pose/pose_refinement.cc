@@ -22,11 +22,18 @@ void PoseRefinementOptions::Check() const {
 
 namespace {
 
-// One correspondence: raw pixel of R0 X rotated by exp(w), plus t0 + dt, minus the detection.
+// One correspondence: raw pixel of R0 X rotated by exp(w), plus t0 + dt, minus the detection;
+// with a rolling shutter, the point as the camera saw it at its row's time `row_time_s`.
 struct ReprojectionCost {
   ReprojectionCost(const CameraModel& camera, const Eigen::Vector3d& rotated, const Eigen::Vector3d& t0,
-                   const Eigen::Vector2d& pixel)
-      : camera(camera), rotated(rotated), t0(t0), pixel(pixel) {}
+                   const Eigen::Vector2d& pixel, const RollingShutterMotion& motion)
+      : camera(camera),
+        rotated(rotated),
+        t0(t0),
+        pixel(pixel),
+        row_time_s(motion.RowTime(pixel.y())),
+        w(motion.angular_velocity),
+        v(motion.linear_velocity) {}
   template <typename T>
   bool operator()(const T* delta, T* residual) const {
     const T point[3] = {T(rotated.x()), T(rotated.y()), T(rotated.z())};
@@ -35,9 +42,13 @@ struct ReprojectionCost {
     p[0] += T(t0.x()) + delta[3];
     p[1] += T(t0.y()) + delta[4];
     p[2] += T(t0.z()) + delta[5];
-    if (!(p[2] > T(0.0))) return false;
+    const T dt(row_time_s);
+    const T q[3] = {p[0] - dt * (T(w.y()) * p[2] - T(w.z()) * p[1] + T(v.x())),
+                    p[1] - dt * (T(w.z()) * p[0] - T(w.x()) * p[2] + T(v.y())),
+                    p[2] - dt * (T(w.x()) * p[1] - T(w.y()) * p[0] + T(v.z()))};
+    if (!(q[2] > T(0.0))) return false;
     T projected[2];
-    internal::ProjectPoint(camera, p, projected);
+    internal::ProjectPoint(camera, q, projected);
     residual[0] = projected[0] - T(pixel.x());
     residual[1] = projected[1] - T(pixel.y());
     return true;
@@ -45,6 +56,8 @@ struct ReprojectionCost {
   const CameraModel& camera;
   Eigen::Vector3d rotated, t0;
   Eigen::Vector2d pixel;
+  double row_time_s;
+  Eigen::Vector3d w, v;
 };
 
 Eigen::Matrix3d AngleAxisToMatrix(const double* w) {
@@ -70,7 +83,8 @@ Eigen::Vector2d ProjectWithJacobian(const CameraModel& camera, const Eigen::Vect
 
 PoseRefinement RefineMarkerPose(const std::vector<Eigen::Vector3d>& object_points,
                                 const std::vector<Eigen::Vector2d>& raw_pixels, const CameraModel& camera,
-                                const Pose& initial, const PoseRefinementOptions& options) {
+                                const Pose& initial, const PoseRefinementOptions& options,
+                                const RollingShutterMotion& rolling_shutter) {
   options.Check();
   PoseRefinement out;
   out.T_camera_marker = initial;
@@ -87,8 +101,8 @@ PoseRefinement RefineMarkerPose(const std::vector<Eigen::Vector3d>& object_point
     problem_options.loss_function_ownership = ceres::TAKE_OWNERSHIP;
     ceres::Problem problem(problem_options);
     for (int i = 0; i < n; ++i) {
-      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<ReprojectionCost, 2, 6>(
-                                   new ReprojectionCost(camera, R0 * object_points[i], t0, raw_pixels[i])),
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<ReprojectionCost, 2, 6>(new ReprojectionCost(
+                                   camera, R0 * object_points[i], t0, raw_pixels[i], rolling_shutter)),
                                new ceres::HuberLoss(options.huber_px), delta);
     }
     ceres::Solver::Options solver;
@@ -110,10 +124,17 @@ PoseRefinement RefineMarkerPose(const std::vector<Eigen::Vector3d>& object_point
   double chi2 = 0.0;
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector3d rotated = result.linear() * object_points[i];
-    const Eigen::Vector3d pc = rotated + result.translation();
+    const double dt = rolling_shutter.RowTime(raw_pixels[i].y());
+    const Eigen::Vector3d pc = PointAtTime(rolling_shutter, rotated + result.translation(), dt);
     if (!(pc.z() > 0.0)) return out;
     Eigen::Matrix<double, 2, 3> J_point;
     const Eigen::Vector2d r = ProjectWithJacobian(camera, pc, &J_point) - raw_pixels[i];
+    // d(p - dt (w x p + v))/dp = I - dt [w]x.
+    Eigen::Matrix3d w_cross;
+    w_cross << 0, -rolling_shutter.angular_velocity.z(), rolling_shutter.angular_velocity.y(),
+        rolling_shutter.angular_velocity.z(), 0, -rolling_shutter.angular_velocity.x(),
+        -rolling_shutter.angular_velocity.y(), rolling_shutter.angular_velocity.x(), 0;
+    J_point = J_point * (Eigen::Matrix3d::Identity() - dt * w_cross);
     Eigen::Matrix<double, 3, 6> d_point;
     // d(exp(w) X)/dw = -[X]x at w = 0.
     d_point << 0, rotated.z(), -rotated.y(), 1, 0, 0,  //

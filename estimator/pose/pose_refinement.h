@@ -13,6 +13,7 @@
 
 #include "core/camera.h"
 #include "core/pose.h"
+#include "estimator/pose/rolling_shutter.h"
 
 namespace yardstick {
 
@@ -35,9 +36,12 @@ struct PoseRefinement {
   double rms_px = 0.0;
 };
 
+// With an active `rolling_shutter`, each point is projected from where the camera was when its
+// detected row was exposed (rolling_shutter.h), and the pose is the camera's at the frame time.
 PoseRefinement RefineMarkerPose(const std::vector<Eigen::Vector3d>& object_points,
                                 const std::vector<Eigen::Vector2d>& raw_pixels, const CameraModel& camera,
-                                const Pose& initial_T_camera_marker, const PoseRefinementOptions& options);
+                                const Pose& initial_T_camera_marker, const PoseRefinementOptions& options,
+                                const RollingShutterMotion& rolling_shutter = {});
 
 // Raw pixel of a camera-frame point and its 2x3 Jacobian (the camera's distortion included).
 Eigen::Vector2d ProjectWithJacobian(const CameraModel& camera, const Eigen::Vector3d& point_camera,

@@ -13,6 +13,7 @@ yardstick_add_test(estimator_test
     ray_least_squares_test.cc
     reference_prior_test.cc
     reprojection_position_test.cc
+    rolling_shutter_test.cc
     self_calibration_test.cc
     site_map_test.cc
     triangulation_test.cc

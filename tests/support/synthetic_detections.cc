@@ -1,5 +1,6 @@
 #include "tests/support/synthetic_detections.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -53,6 +54,50 @@ bool ProjectMarker(const CameraModel& camera, const Pose& T_world_camera, const 
   return inside;
 }
 
+namespace {
+
+// The camera of frame f at f / 30 + dt, between the frame's pose and its neighbour's.
+Pose PoseAtTime(const std::vector<Pose>& T_world_camera, size_t f, double dt) {
+  const double fps = 30.0;
+  const size_t g = dt >= 0.0 ? std::min(f + 1, T_world_camera.size() - 1) : (f > 0 ? f - 1 : 0);
+  if (g == f) return T_world_camera[f];
+  const double s = std::abs(dt) * fps;  // fraction of the way to frame g
+  Pose out = T_world_camera[f];
+  out.translation() += s * (T_world_camera[g].translation() - T_world_camera[f].translation());
+  const Eigen::Quaterniond a(T_world_camera[f].linear()), b(T_world_camera[g].linear());
+  out.linear() = a.slerp(s, b).toRotationMatrix();
+  return out;
+}
+
+}  // namespace
+
+std::optional<Eigen::Vector2d> ProjectInFrame(const SyntheticScene& scene, size_t f, const Eigen::Vector3d& p_world) {
+  const CameraModel& camera = scene.camera;
+  Pose at = scene.T_world_camera[f];
+  Eigen::Vector2d pixel = Eigen::Vector2d::Zero();
+  for (int k = 0; k < (scene.readout_s > 0.0 ? 6 : 1); ++k) {
+    const Eigen::Vector3d p = at.inverse(Eigen::Isometry) * p_world;
+    if (!(p.z() > 0.05)) return std::nullopt;
+    pixel = camera.Project(p);
+    at = PoseAtTime(scene.T_world_camera, f, scene.readout_s * (pixel.y() / (camera.height - 1) - 0.5));
+  }
+  return pixel;
+}
+
+void AddPatternPointsInFrame(const SyntheticScene& scene, size_t f, const Pose& T_world_marker, double side_m,
+                             double noise_px, std::mt19937_64& rng, CodeDetection& code) {
+  std::normal_distribution<double> g(0.0, 1.0);
+  code.pattern_points.clear();
+  for (const Eigen::Vector2d& m : PatternModules()) {
+    const auto pixel = ProjectInFrame(scene, f, T_world_marker * ModuleCentreInMarker(side_m, m.x(), m.y()));
+    if (!pixel) continue;
+    PatternPoint p;
+    p.module = m;
+    p.pixel = *pixel + noise_px * Eigen::Vector2d(g(rng), g(rng));
+    code.pattern_points.push_back(p);
+  }
+}
+
 Pose InventoryMarkerPose(const Eigen::Vector3d& position) {
   Eigen::Vector3d z(-position.x(), -position.y(), 0.0);
   z = z.norm() > 1e-9 ? z.normalized() : Eigen::Vector3d::UnitX();
@@ -80,6 +125,20 @@ std::vector<FrameDetections> SyntheticDetections(const SyntheticScene& scene) {
     if (scene.pixel_noise > 0) p += scene.pixel_noise * Eigen::Vector2d(noise(rng), noise(rng));
   };
   const Pose T_world_ground = GroundMarkerPose(scene.ground);
+  // With a rolling shutter, every point again at its own row's time.
+  auto at_row_times = [&](size_t f, const Pose& T_world_marker, double side_m, CodeDetection& code) {
+    if (!(scene.readout_s > 0.0)) return;
+    auto project = [&](const Eigen::Vector3d& p_marker, Eigen::Vector2d& pixel) {
+      if (const auto p = ProjectInFrame(scene, f, T_world_marker * p_marker)) pixel = *p;
+    };
+    const auto quad = QuadCornersInMarker(side_m);
+    const auto datazone = DataZoneInMarker(side_m);
+    for (int i = 0; i < 4; ++i) {
+      project(quad[i], code.quad[i]);
+      project(datazone[i], code.datazone[i]);
+    }
+    project(Eigen::Vector3d::Zero(), code.centre);
+  };
   std::vector<FrameDetections> frames;
   for (size_t f = 0; f < scene.T_world_camera.size(); ++f) {
     const Pose& T_world_camera = scene.T_world_camera[f];
@@ -90,6 +149,7 @@ std::vector<FrameDetections> SyntheticDetections(const SyntheticScene& scene) {
       CodeDetection ground;
       ground.payload = FormatGroundPayload(scene.ground);
       if (ProjectMarker(scene.camera, T_world_camera, T_world_ground, scene.ground.side_mm / 1000.0, ground)) {
+        at_row_times(f, T_world_ground, scene.ground.side_mm / 1000.0, ground);
         for (auto& p : ground.quad) jitter(p);
         for (auto& p : ground.datazone) jitter(p);
         jitter(ground.centre);
@@ -118,6 +178,7 @@ std::vector<FrameDetections> SyntheticDetections(const SyntheticScene& scene) {
       }
       code.centre = project(Eigen::Vector3d::Zero());
       if (!in_front) continue;
+      at_row_times(f, T_world_marker, kInventorySideM, code);
       for (auto& p : code.datazone) jitter(p);
       jitter(code.centre);
       frame.codes.push_back(code);

@@ -4,6 +4,7 @@
 // with known camera poses, so the back half can be checked against exact geometry.
 
 #include <cstdint>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -55,7 +56,15 @@ struct SyntheticScene {
   uint32_t seed = 1;
   bool include_ground = true;
   std::vector<std::string> extra_payloads;  // decoded in every frame too (e.g. outside the schema)
+  // Rolling shutter: row r of frame f exposed at f / 30 + (r / (H - 1) - 0.5) readout_s, the camera
+  // then between the poses of the frames beside it (linear in position, slerp in rotation).
+  double readout_s = 0.0;
 };
+
+// Raw pixel of a world point in frame `f` of the scene, seen at its own row's time when
+// scene.readout_s > 0 (fixed point over the row, as the renderer's ground truth does); nullopt
+// behind the camera (z < 0.05 m).
+std::optional<Eigen::Vector2d> ProjectInFrame(const SyntheticScene& scene, size_t f, const Eigen::Vector3d& p_world);
 
 DetectionsHeader SyntheticHeader(const SyntheticScene& scene);
 // One frame per pose; a code is listed when all its points project in front of the camera.
@@ -69,6 +78,11 @@ bool ProjectMarker(const CameraModel& camera, const Pose& T_world_camera, const 
 // Module centres (column, row) of a 29-module symbol's finder centres, finder rings and timing
 // modules: where pattern points are found.
 std::vector<Eigen::Vector2d> PatternModules();
+
+// Replaces code.pattern_points with PatternModules() of a marker of `side_m` at T_world_marker
+// seen in frame `f` of the scene (ProjectInFrame), with Gaussian noise of `noise_px`.
+void AddPatternPointsInFrame(const SyntheticScene& scene, size_t f, const Pose& T_world_marker, double side_m,
+                             double noise_px, std::mt19937_64& rng, CodeDetection& code);
 
 // Replaces code.pattern_points with PatternModules() of a marker of `side_m` at T_camera_marker,
 // projected with Gaussian noise of `noise_px` on each coordinate.
