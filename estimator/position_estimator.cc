@@ -176,7 +176,10 @@ EstimateResult EstimatePositions(const DetectionsHeader& header, const std::vect
 
   if (options.rolling_shutter) {
     result.rolling_shutter_readout_s = options.rolling_shutter_readout_s;
-    if (!(result.rolling_shutter_readout_s > 0.0) && result.calibration.ok() && result.calibration.readout_estimated) {
+    // A calibrated readout within 3 sd of zero is a global shutter as far as the flight can tell.
+    const SelfCalibration& c = result.calibration;
+    if (!(result.rolling_shutter_readout_s > 0.0) && c.ok() && c.readout_estimated &&
+        c.readout_s > 3.0 * c.readout_sd_s) {
       result.rolling_shutter_readout_s = result.calibration.readout_s;
       result.rolling_shutter_readout_calibrated = true;
     }

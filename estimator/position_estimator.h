@@ -67,8 +67,8 @@ struct EstimatorOptions {
   // --rolling-shutter (needs --refine-pose): each ground-code point projected from where the
   // camera was when its row was exposed, and each ray cast from there through the code's centre
   // (pose/rolling_shutter.h), the camera's motion from the posed neighbour frames. The readout
-  // is rolling_shutter_readout_s (--readout) when given, else the self-calibration's estimate;
-  // with neither, the frames are taken as global-shutter ones.
+  // is rolling_shutter_readout_s (--readout) when given, else the self-calibration's estimate
+  // when it lies beyond 3 sd of zero; otherwise the frames are taken as global-shutter ones.
   bool rolling_shutter = false;
   double rolling_shutter_readout_s = 0.0;
   // --reference-sd: the reference code's survey and print tolerances, added to every located

@@ -106,9 +106,12 @@ TEST(RollingShutterTest, RefinementWithTheMotionRecoversTheFramePose) {
 // readout given, or estimated by the self-calibration, beats the global-shutter poses and rays.
 class RollingShutterFlight : public ::testing::Test {
  protected:
-  void SetUp() override {
+  void SetUp() override { Build(0.027); }
+
+  void Build(double readout_s) {
+    scene = testing::SyntheticScene{};
     scene.camera.distortion = {-0.05, 0.01, 0, 0, 0};
-    scene.readout_s = 0.027;
+    scene.readout_s = readout_s;
     scene.T_world_camera = testing::OrbitPoses(240, 0.8, 1.3, 0.0, 360.0, 1.6);
     for (int k = 0; k < 8; ++k) {
       const double a = 2.0 * M_PI * k / 8.0 + 0.3;
@@ -201,6 +204,26 @@ TEST_F(RollingShutterFlight, ReadoutFromTheSelfCalibration) {
   EXPECT_LT(aware, 0.1 * global) << "global " << global << " aware " << aware;
   std::cout << "mean error, global shutter " << global << " m, rolling-shutter aware " << aware << " m, readout "
             << result.rolling_shutter_readout_s << " s\n";
+}
+
+// A global-shutter flight: the calibrated readout is within 3 sd of zero, so none is used and
+// the estimate is the one without the switch.
+TEST_F(RollingShutterFlight, AGlobalShutterFlightIsLeftAsItIs) {
+  Build(0.0);
+  EstimatorOptions options = BestWithoutCalibration();
+  options.self_calibrate = true;
+  EstimateResult plain, aware;
+  MeanError(options, &plain);
+  options.rolling_shutter = true;
+  MeanError(options, &aware);
+  ASSERT_TRUE(aware.calibration.ok());
+  EXPECT_LT(aware.calibration.readout_s, 3.0 * aware.calibration.readout_sd_s);
+  EXPECT_EQ(aware.rolling_shutter_readout_s, 0.0);
+  EXPECT_FALSE(aware.rolling_shutter_readout_calibrated);
+  ASSERT_EQ(plain.inventory.size(), aware.inventory.size());
+  for (size_t k = 0; k < plain.inventory.size(); ++k) {
+    EXPECT_EQ(plain.inventory[k].position, aware.inventory[k].position) << plain.inventory[k].payload;
+  }
 }
 
 TEST(RollingShutterOptionsTest, NeedsThePoseRefinementAndAReadoutInSeconds) {
