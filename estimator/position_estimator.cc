@@ -84,6 +84,7 @@ void ApplyMethodPreset(std::string_view method, EstimatorOptions& options) {
     options.reprojection_consensus = false;
     options.references.all_references = false;
     options.self_calibrate = false;
+    options.rolling_shutter = false;
     options.reference_prior = ReferencePrior{};
     return;
   }
@@ -98,6 +99,7 @@ void ApplyMethodPreset(std::string_view method, EstimatorOptions& options) {
     options.reprojection_consensus = true;
     options.references.all_references = true;
     options.self_calibrate = true;
+    options.rolling_shutter = true;
     options.reference_prior = TypicalReferencePrior();
     return;
   }

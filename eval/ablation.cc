@@ -165,7 +165,9 @@ std::vector<BeyondPaperRow> BeyondPaperRows(const AblationOptions& options) {
   add("+ every reference code", "all_references");
   o.self_calibrate = true;
   o.reference_prior = options.reference_prior;
-  add("+ self-calibration, survey prior (best)", "best");
+  add("+ self-calibration, survey prior", "calibration");
+  o.rolling_shutter = true;
+  add("+ rolling-shutter poses and rays (best)", "best");
   return rows;
 }
 

@@ -282,7 +282,9 @@ Json AblationJson(const AblationReport& report) {
                        {"refine_pose", row.options.refine_pose},
                        {"fuse_code_pose", row.options.fuse_code_pose},
                        {"consensus", row.options.reprojection_consensus},
-                       {"all_references", row.options.references.all_references}});
+                       {"all_references", row.options.references.all_references},
+                       {"calibrate", row.options.self_calibrate},
+                       {"rolling_shutter", row.options.rolling_shutter}});
       Json& entry = extra.back();
       entry.update(StatsJson(row.errors, row.codes));
       entry["with_covariance"] = row.with_covariance;
