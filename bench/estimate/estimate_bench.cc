@@ -2,7 +2,10 @@
 // 50, 250, 1,000 and 5,000 frames, and the pair loop alone (5,000 rays = 12.5 M pairs) at 1 and
 // 2 threads. Synthetic detections: the paper_yard orbit over a 60 degree arc, exact projections;
 // for `best_calibrated` every code also carries pattern points (0.15 px noise) and the camera is
-// supplied 3% off, so --method best self-calibrates (on its 500 keyframe views) as on real video.
+// supplied 3% off, so --method best self-calibrates (on its 500 keyframe views) as on real video;
+// `best_rolling_shutter` is that with a 27 ms rolling shutter (paper_field's) and the readout
+// given (--readout 0.027: the arc is the same for every frame count, so the slow flights of many
+// frames barely move during a readout and their calibrated one is not told from zero).
 // Usage: estimate_bench [REPEATS]
 #include <algorithm>
 #include <chrono>
@@ -29,8 +32,9 @@ double Ms(Clock::time_point a, Clock::time_point b) { return std::chrono::durati
 
 int main(int argc, char** argv) {
   const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;
-  for (const char* method : {"paper", "rays", "best", "best_calibrated"}) {
-    const bool calibrated = std::string(method) == "best_calibrated";
+  for (const char* method : {"paper", "rays", "best", "best_calibrated", "best_rolling_shutter"}) {
+    const bool rolling_shutter = std::string(method) == "best_rolling_shutter";
+    const bool calibrated = std::string(method) == "best_calibrated" || rolling_shutter;
     std::printf("back half, one code, method %s (pnp ippe, keypoints %s, DBSCAN 0.2/3)\n", method,
                 calibrated ? "patterns" : "quad");
     std::printf("%8s %10s %10s %10s %10s %10s %12s %10s %12s\n", "frames", "pairs", "pose_ms", "calib_ms", "refine_ms",
@@ -39,17 +43,17 @@ int main(int argc, char** argv) {
       testing::SyntheticScene scene;
       scene.T_world_camera = testing::OrbitPoses(n, 0.8, 1.3, -30.0, 60.0, 1.6);
       scene.inventory = {{"YS1:I:BENCH", Eigen::Vector3d(-2.2, 0.0, 0.8)}};
+      if (rolling_shutter) scene.readout_s = 0.027;
       DetectionsHeader header = testing::SyntheticHeader(scene);
       std::vector<FrameDetections> frames = testing::SyntheticDetections(scene);
       if (calibrated) {
         std::mt19937_64 noise(3);
         for (size_t f = 0; f < frames.size(); ++f) {
-          const Pose T_camera_world = scene.T_world_camera[f].inverse(Eigen::Isometry);
           for (CodeDetection& code : frames[f].codes) {
             const Pose T_world_marker = code.payload == scene.inventory[0].payload
                                             ? testing::InventoryMarkerPose(scene.inventory[0].position)
                                             : GroundMarkerPose(scene.ground);
-            testing::AddPatternPoints(scene.camera, T_camera_world * T_world_marker, 0.2, 0.15, noise, code);
+            testing::AddPatternPointsInFrame(scene, f, T_world_marker, 0.2, 0.15, noise, code);
           }
         }
         header.camera.fx *= 1.03;
@@ -62,6 +66,7 @@ int main(int argc, char** argv) {
         options.keypoints = KeypointSet::kQuad;  // these synthetic codes carry no pattern points
       }
       if (calibrated) ApplyMethodPreset("best", options);
+      if (rolling_shutter) options.rolling_shutter_readout_s = scene.readout_s;
       EstimateResult best;
       double best_total = 1e300;
       for (int r = 0; r < repeats; ++r) {
