@@ -9,6 +9,7 @@ add_library(yardstick_estimator
   pose/pnp.cc
   pose/pose_ambiguity.cc
   pose/pose_refinement.cc
+  pose/reference_check.cc
   pose/rolling_shutter.cc
   pose/site_map.cc
   position/code_centre.cc

@@ -1,6 +1,7 @@
 #include "estimator/estimate_io.h"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "core/error.h"
@@ -174,6 +175,23 @@ Json EstimateToJson(const DetectionsHeader& header, const EstimatorOptions& opti
 
   Json out = Json::object();
   if (result.calibration_attempted) out["calibration"] = CalibrationToJson(result.calibration);
+  if (options.references.all_references) {
+    Json references = Json::array();
+    int rejected = 0;
+    for (const ReferenceConsistency& c : result.reference_check) {
+      rejected += c.status == ReferenceStatus::kInconsistent;
+      references.push_back({{"payload", c.payload},
+                            {"status", ToString(c.status)},
+                            {"frames_seen", c.frames_seen},
+                            {"frames_compared", c.frames_compared},
+                            {"frames_disagreeing", c.frames_disagreeing},
+                            {"frames_voted", c.frames_voted},
+                            {"frames_outvoted", c.frames_outvoted},
+                            {"median_offset_m", Finite(c.median_offset_m, "median_offset_m")}});
+    }
+    out["reference_check"] = std::move(references);
+    summary["references_rejected"] = rejected;
+  }
   out["format"] = kEstimateFormat;
   out["version"] = kEstimateVersion;
   out["source"] = header.source;
@@ -275,6 +293,14 @@ std::string EstimateSummary(const EstimateResult& result, size_t frames, const s
   if (result.mirrored_codes > 0) {
     summary += "\n" + std::to_string(result.mirrored_codes) +
                " codes were read mirrored (a mirror or a flipped image) and not used";
+  }
+  for (const ReferenceConsistency& c : result.reference_check) {
+    if (c.status != ReferenceStatus::kInconsistent && c.status != ReferenceStatus::kConflict) continue;
+    char offset[32];
+    std::snprintf(offset, sizeof offset, "%.3f", c.median_offset_m);
+    summary += "\nreference " + c.payload + " disagrees with the others in " + std::to_string(c.frames_disagreeing) +
+               " of " + std::to_string(c.frames_compared) + " shared frames (camera " + offset + " m off, median): " +
+               (c.status == ReferenceStatus::kInconsistent ? "outvoted, not used" : "no majority, kept");
   }
   return summary;
 }

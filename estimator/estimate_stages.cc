@@ -31,8 +31,12 @@ PosedFrames PoseFrames(const std::vector<FrameDetections>& detections, const Cam
   PosedFrames posed;
   posed.frames.resize(detections.size());
   posed.classified.resize(detections.size());
+  const std::set<std::string>& rejected = options.references.rejected_payloads;
   ParallelFor(detections.size(), options.num_threads, [&](size_t f) {
     posed.classified[f] = ClassifyCodes(detections[f]);
+    std::erase_if(posed.classified[f].ground, [&](const ClassifiedCodes::Ground& g) {
+      return rejected.count(detections[f].codes[g.code].payload) > 0;
+    });
     posed.frames[f].pose =
         EstimateFramePose(detections[f], posed.classified[f], camera, options.keypoints, options.pnp,
                           options.disambiguate_pose || options.keep_pose_alternatives, options.references);

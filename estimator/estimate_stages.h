@@ -43,8 +43,9 @@ struct PosedFrames {
 };
 
 // Stage 1: each frame's codes classified and its drone pose solved from the ground code (frames
-// are independent: on all threads, gathered in order). Keeps IPPE's second solution when the
-// options disambiguate or keep alternatives.
+// are independent: on all threads, gathered in order); ground codes of a rejected payload
+// (options.references.rejected_payloads) are left out of `classified`, as if not decoded. Keeps IPPE's second solution
+// when the options disambiguate or keep alternatives.
 PosedFrames PoseFrames(const std::vector<FrameDetections>& detections, const CameraModel& camera,
                        const EstimatorOptions& options);
 

@@ -144,15 +144,23 @@ double Ms(Clock::time_point a, Clock::time_point b) { return std::chrono::durati
 }  // namespace
 
 EstimateResult EstimatePositions(const DetectionsHeader& header, const std::vector<FrameDetections>& frames,
-                                 const EstimatorOptions& options) {
-  options.Check();
+                                 const EstimatorOptions& requested) {
+  requested.Check();
   header.camera.Check();
+  EstimatorOptions options = requested;  // the reference check may reject codes
   CameraModel camera = header.camera;
   const Clock::time_point start = Clock::now();
 
   EstimateResult result;
   result.pnp_used = EffectivePnpMethod(options.pnp, options.keypoints);
   PosedFrames posed = PoseFrames(frames, camera, options);
+  if (options.references.all_references) {
+    result.reference_check =
+        CheckReferenceConsistency(frames, posed.classified, camera, options.keypoints, options.pnp,
+                                  options.references.site_map, ReferenceCheckOptions{}, options.num_threads);
+    options.references.rejected_payloads = RejectedReferences(result.reference_check);
+    if (!options.references.rejected_payloads.empty()) posed = PoseFrames(frames, camera, options);
+  }
   const Clock::time_point first_posed_at = Clock::now();
   if (options.self_calibrate) {
     result.calibration_attempted = true;

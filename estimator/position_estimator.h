@@ -16,6 +16,7 @@
 #include "estimator/detection.h"
 #include "estimator/pose/drone_pose.h"
 #include "estimator/pose/pnp.h"
+#include "estimator/pose/reference_check.h"
 #include "estimator/position/reference_prior.h"
 
 namespace yardstick {
@@ -159,6 +160,9 @@ struct EstimateResult {
   // --calibration: what the flight gave (calibration.camera is the camera every stage used when ok).
   bool calibration_attempted = false;
   SelfCalibration calibration;
+  // --all-references: the flight-level check of the reference codes (reference_check.h); the
+  // kInconsistent ones were left out of every pose.
+  std::vector<ReferenceConsistency> reference_check;
   // --rolling-shutter: the readout the poses and rays used (0: none known, global shutter) and
   // whether it came from the self-calibration.
   double rolling_shutter_readout_s = 0.0;
@@ -167,9 +171,10 @@ struct EstimateResult {
 };
 
 // The back half. Throws InputError only for bad options or a bad camera; hard data (frames
-// without a ground code, payloads outside the schema, degenerate geometry) gives statuses.
+// without a ground code, payloads outside the schema, degenerate geometry, a reference code
+// that disagrees with the others) gives statuses.
 // Every number in the result is finite.
 EstimateResult EstimatePositions(const DetectionsHeader& header, const std::vector<FrameDetections>& frames,
-                                 const EstimatorOptions& options);
+                                 const EstimatorOptions& requested);
 
 }  // namespace yardstick

@@ -95,44 +95,54 @@ Pose CameraPoseInWorld(const Pose& T_world_marker, const Pose& T_camera_marker) 
   return T_world_marker * T_camera_marker.inverse(Eigen::Isometry);
 }
 
+Correspondences OwnReferenceCorrespondences(const FrameDetections& frame, const ClassifiedCodes::Ground& ground,
+                                            const CameraModel& camera, KeypointSet keypoints, PnpMethod method,
+                                            const SiteMap& site_map) {
+  const ReferencePose reference = ReferencePoseOf(ground.payload, site_map);
+  Correspondences points = KeypointCorrespondences(frame.codes[ground.code], keypoints, reference.side_m);
+  if (keypoints == KeypointSet::kPatterns && points.object.size() > 4)
+    points = GatePatternPoints(points, camera, method);
+  return points;
+}
+
+bool CameraPoseFromReference(const Correspondences& points, const Pose& T_world_marker, const CameraModel& camera,
+                             PnpMethod method, Pose* T_world_camera) {
+  const PnpResult pnp = SolveMarkerPose(points.object, points.image, camera, method);
+  if (pnp.status != PnpStatus::kOk) return false;
+  *T_world_camera = CameraPoseInWorld(T_world_marker, pnp.T_camera_marker);
+  return T_world_camera->matrix().allFinite();
+}
+
+bool CameraPosesAgree(const Pose& T_world_camera, const Pose& T_world_camera_other, double range_m) {
+  const double moved_m = (T_world_camera_other.translation() - T_world_camera.translation()).norm();
+  return moved_m <= kReferenceAgreementM + kReferenceAgreementShare * range_m &&
+         RotationAngle(T_world_camera_other.linear(), T_world_camera.linear()) <= kReferenceAgreementRad;
+}
+
 Correspondences ReferenceCorrespondences(const FrameDetections& frame, const ClassifiedCodes& codes, size_t primary,
                                          const CameraModel& camera, KeypointSet keypoints, PnpMethod method,
                                          const ReferenceOptions& references, int* codes_used) {
   if (codes_used != nullptr) *codes_used = 1;
   const auto own = [&](const ClassifiedCodes::Ground& ground) {
-    const ReferencePose reference = ReferencePoseOf(ground.payload, references.site_map);
-    Correspondences points = KeypointCorrespondences(frame.codes[ground.code], keypoints, reference.side_m);
-    if (keypoints == KeypointSet::kPatterns && points.object.size() > 4)
-      points = GatePatternPoints(points, camera, method);
-    return points;
+    return OwnReferenceCorrespondences(frame, ground, camera, keypoints, method, references.site_map);
   };
   Correspondences all = own(codes.ground[primary]);
   if (!references.all_references || codes.ground.size() < 2) return all;
   // Each other code joins only when its own pose agrees with the primary's on where the camera
   // is: a code whose world pose is wrong (moved, or upright without a site map entry) must not
   // pull the joint solve.
-  const auto camera_in_world = [&](const Correspondences& points, const Pose& T_world_marker, Pose* T_world_camera) {
-    const PnpResult pnp = SolveMarkerPose(points.object, points.image, camera, method);
-    if (pnp.status != PnpStatus::kOk) return false;
-    *T_world_camera = CameraPoseInWorld(T_world_marker, pnp.T_camera_marker);
-    return T_world_camera->matrix().allFinite();
-  };
   const Pose T_world_primary = ReferencePoseOf(codes.ground[primary].payload, references.site_map).T_world_marker;
   Pose T_world_camera = Pose::Identity();
-  if (!camera_in_world(all, T_world_primary, &T_world_camera)) return all;
+  if (!CameraPoseFromReference(all, T_world_primary, camera, method, &T_world_camera)) return all;
   const Pose T_marker_world = T_world_primary.inverse(Eigen::Isometry);
+  const double range_m = (T_world_camera.translation() - T_world_primary.translation()).norm();
   for (size_t g = 0; g < codes.ground.size(); ++g) {
     if (g == primary) continue;
     const Pose T_world_other = ReferencePoseOf(codes.ground[g].payload, references.site_map).T_world_marker;
     const Correspondences other = own(codes.ground[g]);
     Pose T_world_camera_other = Pose::Identity();
-    if (!camera_in_world(other, T_world_other, &T_world_camera_other)) continue;
-    const double range_m = (T_world_camera.translation() - T_world_primary.translation()).norm();
-    const double moved_m = (T_world_camera_other.translation() - T_world_camera.translation()).norm();
-    if (moved_m > kReferenceAgreementM + kReferenceAgreementShare * range_m ||
-        RotationAngle(T_world_camera_other.linear(), T_world_camera.linear()) > kReferenceAgreementRad) {
-      continue;
-    }
+    if (!CameraPoseFromReference(other, T_world_other, camera, method, &T_world_camera_other)) continue;
+    if (!CameraPosesAgree(T_world_camera, T_world_camera_other, range_m)) continue;
     const Pose T_marker_other = T_marker_world * T_world_other;
     for (size_t i = 0; i < other.object.size(); ++i) {
       all.object.push_back(T_marker_other * other.object[i]);

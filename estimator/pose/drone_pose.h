@@ -4,6 +4,7 @@
 // schema, and the drone's world pose from the ground code (docs/design/contract.md §3, §5).
 
 #include <array>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -45,7 +46,7 @@ ClassifiedCodes ClassifyCodes(const FrameDetections& frame);
 
 enum class FramePoseStatus {
   kOk,
-  kNoGroundCode,  // no decoded code with a ground payload in the schema
+  kNoGroundCode,  // no decoded code with a ground payload in the schema (or only rejected ones)
   kPnpFailed,     // every ground code's PnP failed (see PnpStatus)
 };
 std::string_view ToString(FramePoseStatus status);
@@ -86,7 +87,21 @@ struct ReferenceOptions {
   bool all_references = false;
   // --site-map: full poses by ground-code id (codes on walls or racks); others use their payload.
   SiteMap site_map;
+  // Ground payloads the flight-level check rejected (reference_check.h): used for no pose.
+  std::set<std::string> rejected_payloads;
 };
+
+// A reference code's own PnP correspondences (its keypoints; pattern points gated by its data
+// zone's pose) and the camera pose in the world it gives alone; false when its PnP fails.
+Correspondences OwnReferenceCorrespondences(const FrameDetections& frame, const ClassifiedCodes::Ground& ground,
+                                            const CameraModel& camera, KeypointSet keypoints, PnpMethod method,
+                                            const SiteMap& site_map);
+bool CameraPoseFromReference(const Correspondences& points, const Pose& T_world_marker, const CameraModel& camera,
+                             PnpMethod method, Pose* T_world_camera);
+
+// Whether two reference codes put the camera at the same place: within 5 cm + 5 % of the
+// camera's distance to the first code (`range_m`), and within 0.05 rad.
+bool CameraPosesAgree(const Pose& T_world_camera, const Pose& T_world_camera_other, double range_m);
 
 // The PnP correspondences of a frame's reference codes in the marker frame of codes.ground[primary]:
 // its own keypoints, and with all_references those of every other decoded ground code mapped

@@ -11,6 +11,7 @@ yardstick_add_test(estimator_test
     pose_refinement_test.cc
     position_estimator_test.cc
     ray_least_squares_test.cc
+    reference_check_test.cc
     reference_prior_test.cc
     reprojection_position_test.cc
     rolling_shutter_test.cc
