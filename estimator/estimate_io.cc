@@ -108,9 +108,11 @@ Json EstimateToJson(const DetectionsHeader& header, const EstimatorOptions& opti
   if (result.pose_sigma_px > 0.0) summary["pose_sigma_px"] = Finite(result.pose_sigma_px, "pose_sigma_px");
   if (options.rolling_shutter) {
     summary["rolling_shutter_readout_s"] = Finite(result.rolling_shutter_readout_s, "rolling_shutter_readout_s");
-    summary["rolling_shutter_readout_from"] = result.rolling_shutter_readout_calibrated ? "calibration"
-                                              : result.rolling_shutter_readout_s > 0.0  ? "given"
-                                                                                        : "none";
+    summary["rolling_shutter_readout_from"] = result.rolling_shutter_readout_from;
+    if (result.rolling_shutter_readout_sd_s > 0.0) {
+      summary["rolling_shutter_readout_sd_s"] =
+          Finite(result.rolling_shutter_readout_sd_s, "rolling_shutter_readout_sd_s");
+    }
   }
 
   Json frames = Json::array();

@@ -212,6 +212,57 @@ double RefinePoses(const std::vector<FrameDetections>& detections, const std::ve
   return std::sqrt(sigma2);
 }
 
+ReadoutFit EstimateReadoutFromPoses(const std::vector<FrameDetections>& detections,
+                                    const std::vector<ClassifiedCodes>& classified, const CameraModel& camera,
+                                    PnpMethod pnp_used, const EstimatorOptions& options,
+                                    const std::vector<FrameEstimate>& frames) {
+  ReadoutFit fit;
+  std::vector<double> intervals;
+  int64_t dof = 0;
+  for (size_t f = 0; f < frames.size(); ++f) {
+    if (frames[f].pose.status == FramePoseStatus::kOk) dof += std::max(0, 2 * frames[f].pose.correspondences - 6);
+    if (f > 0) intervals.push_back(detections[f].timestamp_s - detections[f - 1].timestamp_s);
+  }
+  if (dof <= 0 || intervals.empty()) return fit;
+  std::nth_element(intervals.begin(), intervals.begin() + intervals.size() / 2, intervals.end());
+  const double max_readout_s = std::min(0.06, intervals[intervals.size() / 2]);
+  if (!(max_readout_s > 0.0)) return fit;
+  EstimatorOptions refine = options;
+  refine.refine_pose = true;
+  // The pooled pixel variance of the poses refined under a readout.
+  auto variance = [&](double readout_s) {
+    std::vector<FrameEstimate> trial = frames;
+    if (readout_s > 0.0) SetRollingShutterMotion(detections, readout_s, camera.height, trial);
+    const double sigma = RefinePoses(detections, classified, camera, pnp_used, refine, trial);
+    return sigma * sigma;
+  };
+  constexpr double kStepS = 0.005;
+  std::vector<double> grid, cost;
+  for (double r = 0.0; r <= max_readout_s + 1e-12; r += kStepS) {
+    grid.push_back(r);
+    cost.push_back(variance(r));
+  }
+  const size_t best = std::min_element(cost.begin(), cost.end()) - cost.begin();
+  if (!(cost[best] > 0.0)) return fit;
+  fit.ok = true;
+  fit.readout_s = grid[best];
+  if (best == 0 || best + 1 == grid.size()) {
+    fit.sd_s = kStepS;  // at an end of the grid: no curvature to read
+    return fit;
+  }
+  // Parabola through the three: vertex and curvature (per s^2).
+  const double c0 = cost[best - 1], c1 = cost[best], c2 = cost[best + 1];
+  const double curvature = (c0 - 2.0 * c1 + c2) / (kStepS * kStepS);
+  if (!(curvature > 0.0)) {
+    fit.sd_s = kStepS;
+    return fit;
+  }
+  fit.readout_s = grid[best] + 0.5 * kStepS * (c0 - c2) / (c0 - 2.0 * c1 + c2);
+  // dof (s^2(r) - s^2_min) / s^2_min = 1 at one sd, with s^2(r) = s^2_min + (curvature / 2) dr^2.
+  fit.sd_s = std::sqrt(2.0 * c1 / (static_cast<double>(dof) * curvature));
+  return fit;
+}
+
 namespace {
 
 // The sightings in the largest DBSCAN cluster of their drone positions (none when every

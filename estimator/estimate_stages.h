@@ -82,6 +82,22 @@ double RefinePoses(const std::vector<FrameDetections>& detections, const std::ve
 void SetRollingShutterMotion(const std::vector<FrameDetections>& detections, double readout_s, int image_height,
                              std::vector<FrameEstimate>& frames);
 
+// Stage 3c (--rolling-shutter with neither --readout nor a calibrated readout): the readout that
+// best explains the reference codes' points, i.e. minimises the pooled residual of the refined
+// poses (RefinePoses with each frame's motion), over a grid of 5 ms steps from 0 to the frame
+// interval (at most 60 ms), refined by a parabola through the best step and its neighbours. Its
+// sd from the parabola's curvature: the readout at which the pooled chi-square, in units of the
+// noise, rises by 1. `frames` are left as they are. ok = false without posed frames.
+struct ReadoutFit {
+  bool ok = false;
+  double readout_s = 0.0;
+  double sd_s = 0.0;
+};
+ReadoutFit EstimateReadoutFromPoses(const std::vector<FrameDetections>& detections,
+                                    const std::vector<ClassifiedCodes>& classified, const CameraModel& camera,
+                                    PnpMethod pnp_used, const EstimatorOptions& options,
+                                    const std::vector<FrameEstimate>& frames);
+
 // Stage 4: one inventory code's world position from the frames it was seen in: the posed ones,
 // DBSCAN over their drone positions (keeping the largest cluster), rays through its centre, then
 // the pairwise mean, the ray least squares or the reprojection solve (options.position). Writes

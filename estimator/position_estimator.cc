@@ -184,18 +184,30 @@ EstimateResult EstimatePositions(const DetectionsHeader& header, const std::vect
   }
   const Clock::time_point disambiguated = Clock::now();
 
-  if (options.rolling_shutter) {
+  const SelfCalibration& c = result.calibration;
+  const bool readout_calibrated = c.ok() && c.readout_estimated;
+  if (options.rolling_shutter && options.rolling_shutter_readout_s > 0.0) {
     result.rolling_shutter_readout_s = options.rolling_shutter_readout_s;
-    // A calibrated readout within 3 sd of zero is a global shutter as far as the flight can tell.
-    const SelfCalibration& c = result.calibration;
-    if (!(result.rolling_shutter_readout_s > 0.0) && c.ok() && c.readout_estimated &&
-        c.readout_s > 3.0 * c.readout_sd_s) {
-      result.rolling_shutter_readout_s = result.calibration.readout_s;
-      result.rolling_shutter_readout_calibrated = true;
+    result.rolling_shutter_readout_from = "given";
+  } else if (options.rolling_shutter && readout_calibrated) {
+    result.rolling_shutter_readout_sd_s = c.readout_sd_s;
+    // A readout within 3 sd of zero is a global shutter as far as the flight can tell.
+    if (c.readout_s > 3.0 * c.readout_sd_s) {
+      result.rolling_shutter_readout_s = c.readout_s;
+      result.rolling_shutter_readout_from = "calibration";
     }
   }
   if (options.refine_pose || options.position == PositionMethod::kReprojection) {
     result.pose_sigma_px = RefinePoses(frames, posed.classified, camera, result.pnp_used, options, result.frames);
+    if (options.rolling_shutter && !(options.rolling_shutter_readout_s > 0.0) && !readout_calibrated) {
+      const ReadoutFit fit =
+          EstimateReadoutFromPoses(frames, posed.classified, camera, result.pnp_used, options, result.frames);
+      result.rolling_shutter_readout_sd_s = fit.sd_s;
+      if (fit.ok && fit.readout_s > 3.0 * fit.sd_s) {
+        result.rolling_shutter_readout_s = fit.readout_s;
+        result.rolling_shutter_readout_from = "poses";
+      }
+    }
     // With a rolling shutter: the motion from the poses, the poses again under it, and the motion
     // once more from those (the rays use it). The first motion comes from poses that absorbed the
     // shutter's distortion, but neighbours absorb it alike, so their difference is hardly biased.

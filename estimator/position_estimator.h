@@ -68,8 +68,9 @@ struct EstimatorOptions {
   // --rolling-shutter (needs --refine-pose): each ground-code point projected from where the
   // camera was when its row was exposed, and each ray cast from there through the code's centre
   // (pose/rolling_shutter.h), the camera's motion from the posed neighbour frames. The readout
-  // is rolling_shutter_readout_s (--readout) when given, else the self-calibration's estimate
-  // when it lies beyond 3 sd of zero; otherwise the frames are taken as global-shutter ones.
+  // is rolling_shutter_readout_s (--readout) when given, else the self-calibration's estimate,
+  // else (no calibration, or one that did not estimate it) the one that best fits the refined
+  // poses; an estimate within 3 sd of zero leaves the frames global-shutter ones.
   bool rolling_shutter = false;
   double rolling_shutter_readout_s = 0.0;
   // --reference-sd: the reference code's survey and print tolerances, added to every located
@@ -164,9 +165,11 @@ struct EstimateResult {
   // kInconsistent ones were left out of every pose.
   std::vector<ReferenceConsistency> reference_check;
   // --rolling-shutter: the readout the poses and rays used (0: none known, global shutter) and
-  // whether it came from the self-calibration.
+  // where it came from: "given" (--readout), "calibration", "poses" (EstimateReadoutFromPoses,
+  // when no calibration estimated one), "none"; the sd of an estimated one.
   double rolling_shutter_readout_s = 0.0;
-  bool rolling_shutter_readout_calibrated = false;
+  double rolling_shutter_readout_sd_s = 0.0;
+  std::string rolling_shutter_readout_from = "none";
   EstimateTimings timings;  // not deterministic; written apart
 };
 

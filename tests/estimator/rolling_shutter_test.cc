@@ -175,7 +175,7 @@ TEST_F(RollingShutterFlight, GivenReadoutRemovesTheShuttersError) {
   EXPECT_LT(aware, 0.05 * global) << "global " << global << " aware " << aware;
   std::cout << "mean error, global shutter " << global << " m, rolling-shutter aware " << aware << " m\n";
   EXPECT_DOUBLE_EQ(aware_result.rolling_shutter_readout_s, 0.027);
-  EXPECT_FALSE(aware_result.rolling_shutter_readout_calibrated);
+  EXPECT_EQ(aware_result.rolling_shutter_readout_from, "given");
   // The motion is recorded per posed frame with a posed neighbour: the orbit turns about the
   // world's vertical at 2 pi over 239 frames (a few frames where the ground code leaves the
   // image are posed worse, and their differences with them).
@@ -199,7 +199,7 @@ TEST_F(RollingShutterFlight, ReadoutFromTheSelfCalibration) {
   EstimateResult result;
   const double aware = MeanError(options, &result);
   ASSERT_TRUE(result.calibration.ok());
-  EXPECT_TRUE(result.rolling_shutter_readout_calibrated);
+  EXPECT_EQ(result.rolling_shutter_readout_from, "calibration");
   EXPECT_NEAR(result.rolling_shutter_readout_s, 0.027, 0.003);
   EXPECT_LT(aware, 0.1 * global) << "global " << global << " aware " << aware;
   std::cout << "mean error, global shutter " << global << " m, rolling-shutter aware " << aware << " m, readout "
@@ -208,6 +208,21 @@ TEST_F(RollingShutterFlight, ReadoutFromTheSelfCalibration) {
 
 // A global-shutter flight: the calibrated readout is within 3 sd of zero, so none is used and
 // the estimate is the one without the switch.
+// Without a calibration or a given readout, the readout that best fits the refined poses.
+TEST_F(RollingShutterFlight, ReadoutFromThePoses) {
+  EstimatorOptions options = BestWithoutCalibration();
+  const double global = MeanError(options);
+  options.rolling_shutter = true;
+  EstimateResult result;
+  const double aware = MeanError(options, &result);
+  EXPECT_EQ(result.rolling_shutter_readout_from, "poses");
+  EXPECT_GT(result.rolling_shutter_readout_sd_s, 0.0);
+  EXPECT_NEAR(result.rolling_shutter_readout_s, 0.027, std::max(3.0 * result.rolling_shutter_readout_sd_s, 0.002));
+  EXPECT_LT(aware, 0.1 * global) << "global " << global << " aware " << aware;
+  std::cout << "readout from the poses " << result.rolling_shutter_readout_s << " +- "
+            << result.rolling_shutter_readout_sd_s << " s; mean error " << global << " -> " << aware << " m\n";
+}
+
 TEST_F(RollingShutterFlight, AGlobalShutterFlightIsLeftAsItIs) {
   Build(0.0);
   EstimatorOptions options = BestWithoutCalibration();
@@ -219,11 +234,17 @@ TEST_F(RollingShutterFlight, AGlobalShutterFlightIsLeftAsItIs) {
   ASSERT_TRUE(aware.calibration.ok());
   EXPECT_LT(aware.calibration.readout_s, 3.0 * aware.calibration.readout_sd_s);
   EXPECT_EQ(aware.rolling_shutter_readout_s, 0.0);
-  EXPECT_FALSE(aware.rolling_shutter_readout_calibrated);
+  EXPECT_EQ(aware.rolling_shutter_readout_from, "none");
   ASSERT_EQ(plain.inventory.size(), aware.inventory.size());
   for (size_t k = 0; k < plain.inventory.size(); ++k) {
     EXPECT_EQ(plain.inventory[k].position, aware.inventory[k].position) << plain.inventory[k].payload;
   }
+  // Without the calibration the poses' own fit finds no readout either.
+  options.self_calibrate = false;
+  EstimateResult from_poses;
+  MeanError(options, &from_poses);
+  EXPECT_EQ(from_poses.rolling_shutter_readout_from, "none") << from_poses.rolling_shutter_readout_s;
+  EXPECT_EQ(from_poses.rolling_shutter_readout_s, 0.0);
 }
 
 TEST(RollingShutterOptionsTest, NeedsThePoseRefinementAndAReadoutInSeconds) {
