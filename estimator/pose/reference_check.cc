@@ -55,6 +55,11 @@ std::vector<FrameVote> VoteInFrame(const FrameDetections& frame, const Classifie
     std::string payload;
     Pose T_world_marker, T_world_camera;
   };
+  if (codes.ground.size() < 2) {  // nothing to compare with: no PnP needed
+    std::vector<FrameVote> alone;
+    for (const ClassifiedCodes::Ground& ground : codes.ground) alone.push_back({frame.codes[ground.code].payload});
+    return alone;
+  }
   std::vector<Posed> posed;
   for (const ClassifiedCodes::Ground& ground : codes.ground) {
     const Pose T_world_marker = ReferencePoseOf(ground.payload, site_map).T_world_marker;

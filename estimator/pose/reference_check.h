@@ -38,8 +38,10 @@ std::string_view ToString(ReferenceStatus status);
 struct ReferenceConsistency {
   std::string payload;
   ReferenceStatus status = ReferenceStatus::kUnchecked;
-  int frames_seen = 0;         // frames whose PnP on this code alone succeeded
-  int frames_compared = 0;     // ... in which another reference's did too
+  // Frames it was decoded in, alone or with others (in frames with others, those in which its
+  // PnP alone succeeded: a code whose PnP fails gives no verdict).
+  int frames_seen = 0;
+  int frames_compared = 0;     // frames in which its PnP and another reference's succeeded
   int frames_disagreeing = 0;  // ... in which it agreed with none of the others
   int frames_voted = 0;        // frames in which two or more others' PnP succeeded too
   int frames_outvoted = 0;     // ... in which it agreed with none of them, and two of them with each other
